@@ -1,0 +1,233 @@
+"""The number layer: every exact rational in hyperfan is made here.
+
+The core never writes a literal rational type.  It asks a :class:`Backend` for numbers
+(``backend.rational(7, 5)``, ``backend.parse("7/5")``) and then uses only the field
+operations ``+ - * /``, comparisons and ``==``, which every exact backend provides.  So a
+triangulation built with one backend computes with that backend's numbers all the way
+through flips, edge inequalities and cones, and a new backend is one small class here.
+
+python-flint's ``fmpq`` is the default; Python's :class:`fractions.Fraction` is always
+available.  Floats are refused, because a float is not the number its user meant:
+
+>>> parse_rational("7/5")
+7/5
+>>> parse_rational("1.2")          # a decimal *string* is read exactly
+6/5
+>>> parse_rational(1.2)
+Traceback (most recent call last):
+...
+hyperfan.errors.NumberError: 1.2 is a float, which is not exact; write it as a fraction string such as "6/5"
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+from numbers import Rational
+from typing import Any, Callable, Iterable, Sequence
+
+import flint
+
+from ..errors import NumberError
+
+__all__ = [
+    "Backend",
+    "available_backends",
+    "get_backend",
+    "parse_rational",
+    "to_fraction",
+    "format_rational",
+    "primitive_integer_vector",
+]
+
+
+class Backend:
+    """An exact field of rationals: how to make its numbers and how to read them back.
+
+    Subclasses set ``name`` and ``number_type`` and implement :meth:`rational`; everything
+    else is derived.  ``rational(p, q)`` receives Python integers with ``q > 0``.
+    """
+
+    name: str = ""
+    number_type: type = object
+
+    def rational(self, numerator: int, denominator: int = 1) -> Any:
+        raise NotImplementedError
+
+    @property
+    def zero(self) -> Any:
+        return self.rational(0)
+
+    @property
+    def one(self) -> Any:
+        return self.rational(1)
+
+    def convert(self, value: Any) -> Any:
+        """This backend's number equal to an exact ``value`` (int, any backend's rational)."""
+        if isinstance(value, self.number_type) and not isinstance(value, bool):
+            return value
+        frac = to_fraction(value)
+        return self.rational(frac.numerator, frac.denominator)
+
+    def parse(self, value: Any, what: str = "number") -> Any:
+        """Read ``value`` (int, exact rational, or a string like ``"7/5"`` or ``"1.25"``)."""
+        frac = _parse_fraction(value, what)
+        return self.rational(frac.numerator, frac.denominator)
+
+    def holds(self, value: Any) -> bool:
+        """Whether ``value`` is one of this backend's own numbers."""
+        return isinstance(value, self.number_type)
+
+    def __repr__(self) -> str:
+        return f"<hyperfan number backend {self.name!r}>"
+
+
+class FlintBackend(Backend):
+    """python-flint's ``fmpq`` (FLINT, arbitrary precision): the default."""
+
+    name = "flint"
+    number_type = flint.fmpq
+
+    def rational(self, numerator: int, denominator: int = 1) -> Any:
+        return flint.fmpq(numerator, denominator)
+
+
+class FractionBackend(Backend):
+    """Python's :class:`fractions.Fraction`: pure Python, always available."""
+
+    name = "fraction"
+    number_type = Fraction
+
+    def rational(self, numerator: int, denominator: int = 1) -> Any:
+        return Fraction(numerator, denominator)
+
+
+_BACKENDS: dict[str, Callable[[], Backend]] = {
+    "flint": FlintBackend,
+    "fraction": FractionBackend,
+}
+_INSTANCES: dict[str, Backend] = {}
+DEFAULT_BACKEND = "flint"
+
+
+def register_backend(name: str, factory: Callable[[], Backend]) -> None:
+    """Make a backend available under ``name`` (created lazily on first use)."""
+    _BACKENDS[name] = factory
+
+
+def available_backends() -> list[str]:
+    """Names of the registered backends (whether or not their library is installed)."""
+    return sorted(_BACKENDS)
+
+
+def get_backend(backend: str | Backend | None = None) -> Backend:
+    """The backend called ``backend`` (default: ``"flint"``); a Backend is returned as is."""
+    if isinstance(backend, Backend):
+        return backend
+    name = DEFAULT_BACKEND if backend is None else backend
+    if name not in _INSTANCES:
+        if name not in _BACKENDS:
+            raise NumberError(
+                f"unknown arithmetic backend {name!r}; choose one of {', '.join(available_backends())}"
+            )
+        _INSTANCES[name] = _BACKENDS[name]()
+    return _INSTANCES[name]
+
+
+def _parse_fraction(value: Any, what: str) -> Fraction:
+    if isinstance(value, bool):
+        raise NumberError(f"{what}: {value!r} is a boolean, not a number")
+    if isinstance(value, float):
+        suggestion = Fraction(repr(value)) if math.isfinite(value) else None
+        hint = f' such as "{suggestion}"' if suggestion is not None else ""
+        raise NumberError(
+            f"{what}: {value!r} is a float, which is not exact; write it as a fraction string{hint}"
+        )
+    if isinstance(value, int):
+        return Fraction(value)
+    if isinstance(value, str):
+        text = value.strip()
+        try:
+            if not text or any(c in text.lower() for c in "ejn_"):
+                # 'e' (exponent), 'inf', 'nan' and '_' are accepted by Fraction but are not
+                # what anybody means by an exact length.
+                raise ValueError
+            return Fraction(text)
+        except (ValueError, ZeroDivisionError):
+            raise NumberError(
+                f'{what}: cannot read {value!r} as an exact rational (write e.g. "7/5" or "1.25")'
+            ) from None
+    try:
+        return to_fraction(value)
+    except TypeError:
+        raise NumberError(f"{what}: {value!r} of type {type(value).__name__} is not a rational number") from None
+
+
+def parse_rational(value: Any, backend: str | Backend | None = None, what: str = "number") -> Any:
+    """Read ``value`` exactly into ``backend``'s numbers; see the module docstring."""
+    return get_backend(backend).parse(value, what)
+
+
+def to_fraction(value: Any) -> Fraction:
+    """The :class:`Fraction` equal to an exact rational of any backend."""
+    if isinstance(value, Fraction):
+        return value
+    if isinstance(value, int) and not isinstance(value, bool):
+        return Fraction(value)
+    if isinstance(value, flint.fmpq):
+        return Fraction(int(value.p), int(value.q))
+    if isinstance(value, flint.fmpz):
+        return Fraction(int(value))
+    if isinstance(value, Rational):
+        return Fraction(int(value.numerator), int(value.denominator))
+    num = getattr(value, "numerator", None)
+    den = getattr(value, "denominator", None)
+    if num is not None and den is not None and not isinstance(value, float):
+        num, den = (num() if callable(num) else num), (den() if callable(den) else den)
+        return Fraction(int(num), int(den))
+    p, q = getattr(value, "p", None), getattr(value, "q", None)  # sympy Rational
+    if p is not None and q is not None:
+        return Fraction(int(p), int(q))
+    raise TypeError(f"{value!r} is not an exact rational")
+
+
+def format_rational(value: Any) -> str:
+    """The canonical text of an exact rational: ``"7/5"``, ``"-2"``."""
+    frac = to_fraction(value)
+    return str(frac.numerator) if frac.denominator == 1 else f"{frac.numerator}/{frac.denominator}"
+
+
+def _numerator_denominator(x: Any) -> tuple[int, int]:
+    kind = type(x)
+    if kind is int:
+        return x, 1
+    if kind is flint.fmpq:
+        return int(x.p), int(x.q)
+    if kind is Fraction:
+        return x.numerator, x.denominator
+    frac = to_fraction(x)
+    return frac.numerator, frac.denominator
+
+
+def primitive_integer_vector(vector: Iterable[Any]) -> tuple[int, ...]:
+    """The positive multiple of a rational vector with coprime integer entries.
+
+    >>> primitive_integer_vector([Fraction(1, 2), Fraction(-3, 4), 0])
+    (2, -3, 0)
+    """
+    pairs = [_numerator_denominator(x) for x in vector]
+    lcm = math.lcm(*(d for _, d in pairs)) if pairs else 1
+    ints = [n * (lcm // d) for n, d in pairs]
+    g = math.gcd(*ints) if ints else 0
+    if g <= 1:
+        return tuple(ints)
+    return tuple(i // g for i in ints)
+
+
+def dot(a: Sequence[Any], b: Sequence[Any]) -> Any:
+    """Exact scalar product (the result is in whatever field the entries are in)."""
+    total: Any = 0
+    for x, y in zip(a, b):
+        if x and y:
+            total = total + x * y
+    return total

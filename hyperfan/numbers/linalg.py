@@ -1,0 +1,73 @@
+"""Exact linear algebra on integer vectors (FLINT's ``fmpz_mat`` / ``fmpq_mat``).
+
+Cones and fans store their rays and normals as tuples of Python integers; these helpers
+compute ranks, kernels, canonical bases and projections exactly and hand back Python
+integers again.  Costs are those of fraction-free Gaussian elimination, polynomial in the
+(small) dimension.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+from typing import Sequence
+
+import flint
+
+from . import primitive_integer_vector
+
+IntVector = tuple[int, ...]
+
+
+def rank(vectors: Sequence[Sequence[int]]) -> int:
+    """Rank of the integer vectors (0 for none)."""
+    if not vectors:
+        return 0
+    return flint.fmpz_mat([list(v) for v in vectors]).rank()
+
+
+def _to_ints(matrix: "flint.fmpz_mat") -> list[list[int]]:
+    rows, cols = matrix.nrows(), matrix.ncols()
+    entries = [int(x) for x in matrix.entries()]
+    return [entries[i * cols : (i + 1) * cols] for i in range(rows)]
+
+
+def canonical_basis(vectors: Sequence[Sequence[int]], ambient_dim: int) -> tuple[IntVector, ...]:
+    """The reduced row echelon basis of the span, each row made primitive integral.
+
+    Two families span the same subspace iff their canonical bases are equal.
+    """
+    if not vectors:
+        return ()
+    reduced, _den, r = flint.fmpz_mat([list(v) for v in vectors]).rref()
+    rows = [primitive_integer_vector(row) for row in _to_ints(reduced)[:r]]
+    # fmpz_mat.rref returns the echelon form times a denominator of either sign
+    return tuple(row if next(x for x in row if x) > 0 else tuple(-x for x in row) for row in rows)
+
+
+def kernel(vectors: Sequence[Sequence[int]], ambient_dim: int) -> tuple[IntVector, ...]:
+    """A canonical integer basis of ``{x : v . x = 0 for all v}`` (the orthogonal complement)."""
+    if not vectors:
+        return tuple(tuple(int(i == j) for j in range(ambient_dim)) for i in range(ambient_dim))
+    null, nullity = flint.fmpz_mat([list(v) for v in vectors]).nullspace()
+    cols = _to_ints(null.transpose())[:nullity]
+    return canonical_basis(cols, ambient_dim)
+
+
+def project_orthogonally(
+    vectors: Sequence[Sequence[int]], subspace: Sequence[Sequence[int]]
+) -> list[IntVector]:
+    """Primitive integer vectors of the orthogonal projections of ``vectors`` onto the
+    orthogonal complement of ``subspace`` (given by a basis).  Zero projections stay zero.
+    """
+    if not subspace:
+        return [tuple(int(x) for x in v) for v in vectors]
+    basis = flint.fmpq_mat([list(b) for b in subspace])  # k x n
+    gram_inverse = (basis * basis.transpose()).inv()  # k x k
+    result = []
+    for v in vectors:
+        column = flint.fmpq_mat([[x] for x in v])
+        coeffs = gram_inverse * (basis * column)
+        projected = column - basis.transpose() * coeffs
+        entries = [Fraction(int(x.p), int(x.q)) for x in projected.entries()]
+        result.append(primitive_integer_vector(entries))
+    return result

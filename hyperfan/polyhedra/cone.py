@@ -1,0 +1,230 @@
+"""Exact polyhedral cones.
+
+A :class:`Cone` is ``{x in R^n : a . x >= 0 for its facets a, b . x = 0 for its equations b}``,
+equivalently ``cone(rays) + span(lineality)``.  Both descriptions are computed once, exactly
+(pycddlib's GMP double description behind :mod:`.cdd_adapter`), and cached; every vector is a
+tuple of Python integers.
+
+Canonical form, which ``==`` and ``hash`` use: the lineality space by its reduced row echelon
+basis; the rays projected orthogonally onto the complement of the lineality space, made
+primitive and sorted; facet normals projected onto the linear span of the cone, primitive,
+sorted.  Two cones are equal iff they are the same set of points.
+
+>>> c = Cone.from_inequalities([(1, 0), (-1, 2)])
+>>> c.rays
+((0, 1), (2, 1))
+>>> c.dim, c.facets
+(2, ((-1, 2), (1, 0)))
+>>> c.contains((1, 1)), c.contains((3, 1))
+(True, False)
+>>> c == Cone.from_rays([(2, 1), (0, 5), (2, 3)])
+True
+"""
+
+from __future__ import annotations
+
+from functools import cached_property
+from typing import Any, Iterable, Sequence
+
+from ..errors import InputError
+from ..numbers import dot, primitive_integer_vector
+from ..numbers.linalg import canonical_basis, kernel, project_orthogonally, rank
+from . import cdd_adapter
+
+IntVector = tuple[int, ...]
+
+__all__ = ["Cone"]
+
+
+def _integer_vectors(vectors: Iterable[Sequence[Any]], ambient_dim: int | None, what: str) -> tuple[list[IntVector], int | None]:
+    result = []
+    for v in vectors:
+        vec = primitive_integer_vector(v)
+        if ambient_dim is None:
+            ambient_dim = len(vec)
+        elif len(vec) != ambient_dim:
+            raise InputError(f"{what} {list(v)} has {len(vec)} coordinates, expected {ambient_dim}")
+        result.append(vec)
+    return result, ambient_dim
+
+
+class Cone:
+    """An exact polyhedral cone in R^n; build it with :meth:`from_inequalities` or :meth:`from_rays`."""
+
+    __slots__ = (
+        "ambient_dim",
+        "rays",
+        "lineality",
+        "_candidates",
+        "__dict__",
+    )
+
+    def __init__(self, rays: Sequence[IntVector], lineality: Sequence[IntVector], candidates: Sequence[IntVector], ambient_dim: int):
+        # Private: rays and lineality generate the cone; candidates are valid inequalities
+        # among which every facet appears.  Use the class methods.
+        self.ambient_dim = ambient_dim
+        self.lineality: tuple[IntVector, ...] = canonical_basis(lineality, ambient_dim)
+        projected = project_orthogonally(rays, self.lineality)
+        self.rays: tuple[IntVector, ...] = tuple(sorted({r for r in projected if any(r)}))
+        self._candidates = tuple(candidates)
+
+    # -- construction -------------------------------------------------------------------
+
+    @classmethod
+    def from_inequalities(
+        cls,
+        inequalities: Iterable[Sequence[Any]],
+        equations: Iterable[Sequence[Any]] = (),
+        ambient_dim: int | None = None,
+    ) -> "Cone":
+        """The cone ``{x : a . x >= 0 for a in inequalities, b . x = 0 for b in equations}``.
+
+        Entries may be integers or exact rationals of any backend; the inequalities may be
+        redundant.
+        """
+        ineqs, ambient_dim = _integer_vectors(inequalities, ambient_dim, "inequality")
+        eqs, ambient_dim = _integer_vectors(equations, ambient_dim, "equation")
+        if ambient_dim is None:
+            raise InputError("a cone without inequalities needs its ambient dimension")
+        rays, lineality = cdd_adapter.generators_of(ineqs, eqs, ambient_dim)
+        candidates = ineqs + eqs + [tuple(-x for x in e) for e in eqs]
+        return cls(rays, lineality, candidates, ambient_dim)
+
+    @classmethod
+    def from_rays(
+        cls,
+        rays: Iterable[Sequence[Any]],
+        lineality: Iterable[Sequence[Any]] = (),
+        ambient_dim: int | None = None,
+    ) -> "Cone":
+        """The cone ``cone(rays) + span(lineality)``; rays may be redundant."""
+        ray_list, ambient_dim = _integer_vectors(rays, ambient_dim, "ray")
+        lin_list, ambient_dim = _integer_vectors(lineality, ambient_dim, "lineality vector")
+        if ambient_dim is None:
+            raise InputError("a cone without rays needs its ambient dimension")
+        ineqs, eqs = cdd_adapter.inequalities_of(ray_list, lin_list, ambient_dim)
+        # cdd's V->H output is irredundant; going back H->V gives the extreme rays only.
+        rays_out, lin_out = cdd_adapter.generators_of(ineqs, eqs, ambient_dim)
+        candidates = ineqs + eqs + [tuple(-x for x in e) for e in eqs]
+        return cls(rays_out, lin_out, candidates, ambient_dim)
+
+    @classmethod
+    def orthant(cls, ambient_dim: int) -> "Cone":
+        """The closed positive orthant of R^n."""
+        unit = [tuple(int(i == j) for j in range(ambient_dim)) for i in range(ambient_dim)]
+        return cls(unit, [], unit, ambient_dim)
+
+    # -- derived data ---------------------------------------------------------------------
+
+    @cached_property
+    def dim(self) -> int:
+        """Dimension of the cone (of its linear span)."""
+        return rank([*self.rays, *self.lineality])
+
+    @cached_property
+    def lineality_dim(self) -> int:
+        return len(self.lineality)
+
+    @cached_property
+    def equations(self) -> tuple[IntVector, ...]:
+        """A canonical basis of the orthogonal complement of the cone's linear span."""
+        return kernel([*self.rays, *self.lineality], self.ambient_dim) if (self.rays or self.lineality) else kernel([], self.ambient_dim)
+
+    @cached_property
+    def _facet_data(self) -> tuple[tuple[IntVector, frozenset[int]], ...]:
+        target = self.dim - 1
+        by_rays: dict[frozenset[int], IntVector] = {}
+        if self.dim == self.lineality_dim:
+            return ()  # a linear subspace has no proper faces but itself
+        for a in self._candidates:
+            tight = frozenset(i for i, r in enumerate(self.rays) if dot(a, r) == 0)
+            if len(tight) == len(self.rays) or tight in by_rays:
+                continue  # an implicit equation, or a facet already found
+            if rank([*(self.rays[i] for i in tight), *self.lineality]) == target:
+                by_rays[tight] = a
+        normals = project_orthogonally(list(by_rays.values()), self.equations)
+        data = sorted(zip(normals, by_rays.keys()))
+        return tuple(data)
+
+    @property
+    def facets(self) -> tuple[IntVector, ...]:
+        """Inner facet normals (``a . x >= 0`` on the cone), canonical, sorted."""
+        return tuple(normal for normal, _ in self._facet_data)
+
+    @property
+    def facet_incidences(self) -> tuple[frozenset[int], ...]:
+        """For each facet (in the order of :attr:`facets`), the indices of the rays on it."""
+        return tuple(rays for _, rays in self._facet_data)
+
+    def facet_cone(self, index: int) -> "Cone":
+        """The facet number ``index`` as a cone of its own."""
+        normal, ray_indices = self._facet_data[index]
+        candidates = [*self._candidates, normal, tuple(-x for x in normal)]
+        return Cone([self.rays[i] for i in ray_indices], self.lineality, candidates, self.ambient_dim)
+
+    @cached_property
+    def face_ray_sets(self) -> tuple[frozenset[int], ...]:
+        """Every non-empty face as the set of indices of its rays, the cone itself first.
+
+        Faces are the intersections of facets (plus the cone); for a pointed cone a face is
+        determined by its rays and the minimal face ``{0}`` is the empty set, left out here
+        together with the lineality space (the empty set again for non-pointed cones).
+        Cost: about (number of faces) x (number of facets) set intersections.
+        """
+        whole = frozenset(range(len(self.rays)))
+        faces = {whole}
+        frontier = [whole]
+        incidences = self.facet_incidences
+        while frontier:
+            new = []
+            for face in frontier:
+                for facet in incidences:
+                    meet = face & facet
+                    if meet and meet != face and meet not in faces:
+                        faces.add(meet)
+                        new.append(meet)
+            frontier = new
+        return tuple(sorted(faces, key=lambda f: (-len(f), sorted(f))))
+
+    @property
+    def is_full_dimensional(self) -> bool:
+        return self.dim == self.ambient_dim
+
+    @property
+    def is_pointed(self) -> bool:
+        return not self.lineality
+
+    def relative_interior_point(self) -> IntVector:
+        """An integer point in the relative interior (the sum of the rays)."""
+        return tuple(sum(col) for col in zip(*self.rays)) if self.rays else (0,) * self.ambient_dim
+
+    def contains(self, other: "Cone | Sequence[Any]") -> bool:
+        """Whether a point (exact coordinates) or a whole cone lies in this cone."""
+        if isinstance(other, Cone):
+            if other.ambient_dim != self.ambient_dim:
+                return False
+            return all(self.contains(r) for r in other.rays) and all(
+                self.contains(v) and self.contains(tuple(-x for x in v)) for v in other.lineality
+            )
+        if len(other) != self.ambient_dim:
+            raise InputError(f"point {list(other)} has {len(other)} coordinates, the cone lives in R^{self.ambient_dim}")
+        return all(dot(e, other) == 0 for e in self.equations) and all(dot(a, other) >= 0 for a in self.facets)
+
+    # -- identity -------------------------------------------------------------------------
+
+    @cached_property
+    def key(self) -> tuple:
+        """The canonical form: (ambient dimension, lineality basis, sorted rays)."""
+        return (self.ambient_dim, self.lineality, self.rays)
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Cone) and self.key == other.key
+
+    def __hash__(self) -> int:
+        return hash(self.key)
+
+    def __repr__(self) -> str:
+        rays = [list(r) for r in self.rays]
+        if self.lineality:
+            return f"Cone.from_rays({rays}, lineality={[list(v) for v in self.lineality]})"
+        return f"Cone.from_rays({rays}, ambient_dim={self.ambient_dim})"

@@ -1,0 +1,1 @@
+"""The secondary fan of a decorated surface: cones of triangulations, the traversal."""

@@ -1,0 +1,1 @@
+"""Decorated ideal triangulations: combinatorics, lengths, flips, the Delaunay condition."""
