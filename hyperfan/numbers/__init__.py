@@ -16,7 +16,7 @@ available.  Floats are refused, because a float is not the number its user meant
 >>> parse_rational(1.2)
 Traceback (most recent call last):
 ...
-hyperfan.errors.NumberError: 1.2 is a float, which is not exact; write it as a fraction string such as "6/5"
+hyperfan.errors.NumberError: number: 1.2 is a float, which is not exact; write it as a fraction string such as "6/5"
 """
 
 from __future__ import annotations

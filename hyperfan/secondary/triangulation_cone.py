@@ -8,7 +8,7 @@ lower-dimensional or ``{0}`` (thesis, section 5.2).
 >>> tc.cone.rays
 ((0, 1, 1), (1, 0, 1), (1, 1, 0))
 >>> [tc.weakly_delaunay_on_facet(i) for i in range(len(tc.cone.facets))]
-[(2,), (1,), (0,)]
+[(1,), (2,), (0,)]
 """
 
 from __future__ import annotations

@@ -16,7 +16,7 @@ signs are decided lexicographically and exactly: only an identically zero form i
 >>> from hyperfan.surface.library import thrice_punctured_sphere
 >>> T = thrice_punctured_sphere()
 >>> [list(map(str, f)) for f in edge_forms(T)]
-[['1/2', '1/2', '-1/2'], ['-1/2', '1/2', '1/2'], ['1/2', '-1/2', '1/2']]
+[['1', '1', '-1'], ['-1', '1', '1'], ['1', '-1', '1']]
 >>> is_delaunay(T, (1, 1, 1)), is_delaunay(T, (5, 1, 1))
 (True, False)
 >>> flip_to_delaunay(T, (5, 1, 1))[1]

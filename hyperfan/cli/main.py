@@ -1,0 +1,53 @@
+"""``hyperfan SUBCOMMAND ...``: the entry point of the console script and ``python -m hyperfan``.
+
+Each subcommand lives in a module of this package with a function ``register(subparsers)``
+that adds its parser and sets ``func`` to a function ``(args) -> exit status``.  Exit
+statuses: 0 success, 1 a negative answer (not a fan, not polytopal), 2 bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from typing import Sequence
+
+from .. import __version__
+from ..errors import HyperfanError, InputError
+
+COMMAND_MODULES = ["surface_commands", "fan_command"]
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="hyperfan",
+        description="Exact secondary fans of decorated punctured surfaces and planar point sets.",
+    )
+    parser.add_argument("--version", action="version", version=f"hyperfan {__version__}")
+    subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name in COMMAND_MODULES:
+        importlib.import_module(f"{__package__}.{name}").register(subparsers)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 2
+    try:
+        return int(args.func(args) or 0)
+    except InputError as error:
+        print(f"hyperfan {args.command}: error: {error}", file=sys.stderr)
+        return 2
+    except HyperfanError as error:
+        print(f"hyperfan {args.command}: internal error (please report): {error}", file=sys.stderr)
+        return 3
+    except KeyboardInterrupt:
+        print(f"hyperfan {args.command}: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
