@@ -1,0 +1,45 @@
+"""Shared test helpers.
+
+Peers (polymake, gfan, TOPCOM) are external programs.  A test that needs one calls
+``require_peer("polymake")``: it returns the executable's path; when the peer is missing it
+skips on a developer's machine and *fails* under CI (``CI`` set), where ``.ci/run`` installs
+every peer.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+
+import pytest
+
+PEER_EXECUTABLES = {
+    "polymake": "polymake",
+    "gfan": "gfan",
+    "topcom": "topcom-points2triangs",
+}
+
+
+def require_peer(name: str) -> str:
+    executable = shutil.which(PEER_EXECUTABLES.get(name, name))
+    if executable is None:
+        message = f"peer {name} is not installed (bash scripts/setup --peers installs it)"
+        if os.environ.get("CI"):
+            pytest.fail(message)
+        pytest.skip(message)
+    return executable
+
+
+@pytest.fixture
+def polymake() -> str:
+    return require_peer("polymake")
+
+
+@pytest.fixture
+def gfan() -> str:
+    return require_peer("gfan")
+
+
+@pytest.fixture
+def topcom() -> str:
+    return require_peer("topcom")
