@@ -24,16 +24,20 @@ True
 from __future__ import annotations
 
 from functools import cached_property
-from typing import Any, Iterable, Sequence
+from typing import TYPE_CHECKING, Any, Iterable, Sequence
 
 from ..errors import InputError
 from ..numbers import dot, primitive_integer_vector
-from ..numbers.linalg import canonical_basis, kernel, project_orthogonally, rank
+from ..numbers.linalg import canonical_basis, kernel, products, project_orthogonally, rank
 from . import cdd_adapter
+from .double_description import extreme_rays_in_orthant
 
 IntVector = tuple[int, ...]
 
 __all__ = ["Cone"]
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .face_lattice import FaceLattice
 
 
 def _integer_vectors(vectors: Iterable[Sequence[Any]], ambient_dim: int | None, what: str) -> tuple[list[IntVector], int | None]:
@@ -109,6 +113,15 @@ class Cone:
         return cls(rays_out, lin_out, candidates, ambient_dim)
 
     @classmethod
+    def in_orthant(cls, inequalities: Iterable[Sequence[Any]], ambient_dim: int) -> "Cone":
+        """``{x >= 0 : a . x >= 0 for a in inequalities}``, by the fast exact double description
+        of :mod:`.double_description` (no cdd round trip).  Used for every surface cone."""
+        ineqs, _ = _integer_vectors(inequalities, ambient_dim, "inequality")
+        ineqs = [a for a in ineqs if any(a)]
+        unit = [tuple(int(i == j) for j in range(ambient_dim)) for i in range(ambient_dim)]
+        return cls(extreme_rays_in_orthant(ineqs, ambient_dim), [], ineqs + unit, ambient_dim)
+
+    @classmethod
     def orthant(cls, ambient_dim: int) -> "Cone":
         """The closed positive orthant of R^n."""
         unit = [tuple(int(i == j) for j in range(ambient_dim)) for i in range(ambient_dim)]
@@ -132,19 +145,19 @@ class Cone:
 
     @cached_property
     def _facet_data(self) -> tuple[tuple[IntVector, frozenset[int]], ...]:
-        target = self.dim - 1
-        by_rays: dict[frozenset[int], IntVector] = {}
         if self.dim == self.lineality_dim:
             return ()  # a linear subspace has no proper faces but itself
-        for a in self._candidates:
-            tight = frozenset(i for i, r in enumerate(self.rays) if dot(a, r) == 0)
-            if len(tight) == len(self.rays) or tight in by_rays:
+        target = self.dim - 1
+        by_rays: dict[frozenset[int], IntVector] = {}
+        everything = len(self.rays)
+        for a, values in zip(self._candidates, products(self._candidates, self.rays)):
+            tight = frozenset(i for i, v in enumerate(values) if v == 0)
+            if len(tight) == everything or tight in by_rays:
                 continue  # an implicit equation, or a facet already found
-            if rank([*(self.rays[i] for i in tight), *self.lineality]) == target:
+            if len(tight) + self.lineality_dim >= target and rank([*(self.rays[i] for i in tight), *self.lineality]) == target:
                 by_rays[tight] = a
         normals = project_orthogonally(list(by_rays.values()), self.equations)
-        data = sorted(zip(normals, by_rays.keys()))
-        return tuple(data)
+        return tuple(sorted(zip(normals, by_rays.keys())))
 
     @property
     def facets(self) -> tuple[IntVector, ...]:
@@ -194,6 +207,19 @@ class Cone:
     def is_pointed(self) -> bool:
         return not self.lineality
 
+    def facet_interior_point(self, index: int) -> IntVector:
+        """An integer point in the relative interior of facet ``index`` (the sum of its rays)."""
+        return self.facet_interior_points[index]
+
+    @cached_property
+    def facet_interior_points(self) -> tuple[IntVector, ...]:
+        """:meth:`facet_interior_point` of every facet, in the order of :attr:`facets`."""
+        zero = (0,) * self.ambient_dim
+        return tuple(
+            tuple(map(sum, zip(*(self.rays[i] for i in incident)))) if incident else zero
+            for _, incident in self._facet_data
+        )
+
     def relative_interior_point(self) -> IntVector:
         """An integer point in the relative interior (the sum of the rays)."""
         return tuple(sum(col) for col in zip(*self.rays)) if self.rays else (0,) * self.ambient_dim
@@ -209,6 +235,67 @@ class Cone:
         if len(other) != self.ambient_dim:
             raise InputError(f"point {list(other)} has {len(other)} coordinates, the cone lives in R^{self.ambient_dim}")
         return all(dot(e, other) == 0 for e in self.equations) and all(dot(a, other) >= 0 for a in self.facets)
+
+    def relative_interior_contains(self, point: Sequence[Any]) -> bool:
+        """Whether ``point`` lies in the relative interior (in the span, strictly inside every facet)."""
+        return self.contains(point) and all(dot(a, point) > 0 for a in self.facets)
+
+    def face_containing(self, point: Sequence[Any]) -> frozenset[int]:
+        """The smallest face containing ``point``, as the indices of its rays.
+
+        >>> octant = Cone.orthant(3)
+        >>> [octant.rays[i] for i in sorted(octant.face_containing((0, 2, 5)))]
+        [(0, 0, 1), (0, 1, 0)]
+        """
+        if not self.contains(point):
+            raise InputError(f"point {list(point)} is not in the cone {self!r}")
+        face = frozenset(range(len(self.rays)))
+        for a, incident in self._facet_data:
+            if dot(a, point) == 0:
+                face &= incident
+        return face
+
+    def face_cone(self, ray_indices: Iterable[int]) -> "Cone":
+        """The face with these rays (indices into :attr:`rays`, as in :attr:`face_lattice`) as a cone."""
+        indices = frozenset(ray_indices)
+        candidates = [*self.facets, *self._candidates]
+        return Cone([self.rays[i] for i in sorted(indices)], self.lineality, candidates, self.ambient_dim)
+
+    @cached_property
+    def face_lattice(self) -> "FaceLattice":
+        """Every face (the minimal one, ``{0}`` or the lineality space, is the empty ray set) with
+        its dimension and covering relations, built once from the ray-facet incidences.
+
+        >>> square = Cone.from_rays([(1, 0, 1), (0, 1, 1), (-1, 0, 1), (0, -1, 1)])
+        >>> square.face_lattice.f_vector
+        (1, 4, 4, 1)
+        """
+        from .face_lattice import build_face_lattice, cone_faces
+
+        everything = frozenset(range(len(self.rays)))
+        return build_face_lattice(*cone_faces(everything, self.dim, self.facet_incidences, self.lineality_dim))
+
+    def intersection(self, other: "Cone") -> "Cone":
+        """The intersection of two cones in the same space.
+
+        >>> Cone.orthant(2).intersection(Cone.from_rays([(1, -1), (1, 1)])).rays
+        ((1, 0), (1, 1))
+        """
+        if other.ambient_dim != self.ambient_dim:
+            raise InputError(f"cannot intersect a cone in R^{self.ambient_dim} with one in R^{other.ambient_dim}")
+        return Cone.from_inequalities(
+            [*self.facets, *other.facets], [*self.equations, *other.equations], ambient_dim=self.ambient_dim
+        )
+
+    def is_face_of(self, other: "Cone") -> bool:
+        """Whether this cone is a face of ``other`` (the cone itself and its minimal face included).
+
+        >>> Cone.from_rays([(1, 0)]).is_face_of(Cone.orthant(2)), Cone.from_rays([(1, 1)]).is_face_of(Cone.orthant(2))
+        (True, False)
+        """
+        if other.ambient_dim != self.ambient_dim or not other.contains(self):
+            return False
+        return other.face_cone(other.face_containing(self.relative_interior_point())) == self
 
     # -- identity -------------------------------------------------------------------------
 

@@ -33,7 +33,7 @@ from ..errors import InternalError
 from ..numbers import dot
 from ..numbers.linalg import rank
 from ..polyhedra.cone import Cone
-from ..surface.delaunay import PerturbedWeight, flip_to_delaunay
+from ..surface.delaunay import PerturbedWeight, delaunay_with_forms, flip_to_delaunay
 from ..surface.triangulation import DecoratedTriangulation, half_edge_label
 from .triangulation_cone import TriangulationCone
 
@@ -252,9 +252,9 @@ def secondary_fan(
             if others and not cross_every_facet:
                 records.append(FanFacet(rays, normal, others[0], weak, crossings.get(rays, ())))
                 continue
-            point = cone.facet_cone(i).relative_interior_point()
-            crossed, flips = flip_to_delaunay(tc.triangulation, PerturbedWeight(point, tuple(-x for x in normal)))
-            other = TriangulationCone(crossed)
+            point = cone.facet_interior_point(i)
+            crossed, flips, forms = delaunay_with_forms(tc.triangulation, PerturbedWeight(point, tuple(-x for x in normal)))
+            other = TriangulationCone(crossed, forms)
             _check_neighbour(cone, i, other.cone)
             key = other.cone.key
             if key in index_of:

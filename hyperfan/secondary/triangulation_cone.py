@@ -17,6 +17,7 @@ from functools import cached_property
 from typing import Any
 
 from ..numbers import dot, primitive_integer_vector
+from ..numbers.linalg import products
 from ..polyhedra.cone import Cone
 from ..surface.delaunay import edge_forms
 from ..surface.triangulation import DecoratedTriangulation
@@ -27,9 +28,10 @@ __all__ = ["TriangulationCone", "triangulation_cone"]
 class TriangulationCone:
     """A triangulation together with its cone and its edge forms."""
 
-    def __init__(self, triangulation: DecoratedTriangulation):
+    def __init__(self, triangulation: DecoratedTriangulation, forms: tuple | None = None):
+        # ``forms``: the edge forms of ``triangulation`` if already known (the flip algorithm has them)
         self.triangulation = triangulation
-        self.forms = edge_forms(triangulation)
+        self.forms = edge_forms(triangulation) if forms is None else forms
 
     @cached_property
     def integer_forms(self) -> tuple[tuple[int, ...], ...]:
@@ -38,9 +40,7 @@ class TriangulationCone:
 
     @cached_property
     def cone(self) -> Cone:
-        n = self.triangulation.num_punctures
-        orthant = [tuple(int(i == j) for j in range(n)) for i in range(n)]
-        return Cone.from_inequalities([f for f in self.integer_forms if any(f)] + orthant, ambient_dim=n)
+        return Cone.in_orthant(self.integer_forms, self.triangulation.num_punctures)
 
     @cached_property
     def trivial_edges(self) -> tuple[int, ...]:
@@ -51,16 +51,26 @@ class TriangulationCone:
         """Edges whose form vanishes at ``point`` (trivial ones included)."""
         return tuple(e for e, f in enumerate(self.integer_forms) if dot(f, point) == 0)
 
+    @cached_property
+    def _facet_values(self) -> list[list[int]]:
+        """``values[e][i]``: the integer form of edge ``e`` at the interior point of facet ``i``."""
+        return products(self.integer_forms, self.cone.facet_interior_points)
+
+    @cached_property
+    def weakly_delaunay_on_cone(self) -> tuple[int, ...]:
+        """Edges whose form vanishes on the whole cone: the trivial ones, and for a
+        lower-dimensional cone also those whose hyperplane contains it."""
+        return self.weakly_delaunay_at(self.cone.relative_interior_point())
+
     def weakly_delaunay_on_facet(self, index: int) -> tuple[int, ...]:
         """The thesis' flips at facet ``index`` of :attr:`cone`: the edges weakly Delaunay on the
-        whole facet but not on the whole cone (trivial edges are left out)."""
-        point = self.cone.facet_cone(index).relative_interior_point()
-        return tuple(e for e in self.weakly_delaunay_at(point) if e not in self.trivial_edges)
+        whole facet but not on the whole cone."""
+        on_cone = self.weakly_delaunay_on_cone
+        return tuple(e for e, values in enumerate(self._facet_values) if values[index] == 0 and e not in on_cone)
 
     def facet_in_orthant_boundary(self, index: int) -> bool:
         """Whether the facet lies in a coordinate hyperplane ``w_v = 0``."""
-        point = self.cone.facet_cone(index).relative_interior_point()
-        return any(x == 0 for x in point)
+        return 0 in self.cone.facet_interior_point(index)
 
 
 def triangulation_cone(triangulation: DecoratedTriangulation) -> TriangulationCone:

@@ -40,6 +40,7 @@ __all__ = [
     "is_delaunay",
     "non_delaunay_edges",
     "flip_to_delaunay",
+    "delaunay_with_forms",
 ]
 
 Form = tuple[Any, ...]
@@ -107,26 +108,51 @@ def sign_at(form: Form, weight: Weight) -> int:
     if isinstance(weight, PerturbedWeight):
         return weight.sign(form)
     value = dot(form, weight)
-    return (value > 0) - (value < 0)
+    return 1 if value > 0 else -1 if value < 0 else 0  # not (value > 0) - (value < 0): sympy's booleans
 
 
-def _check_weight(t: DecoratedTriangulation, weight: Weight) -> Weight:
+def _exact_weight(t: DecoratedTriangulation, weight: Weight) -> Weight:
+    """``weight`` in ``t``'s own numbers (floats refused), with its length checked."""
     base = weight.base if isinstance(weight, PerturbedWeight) else weight
     if len(base) != t.num_punctures:
         raise InputError(f"the weight has {len(base)} entries but the surface has {t.num_punctures} punctures")
+    if not isinstance(weight, PerturbedWeight):
+        return tuple(t.backend.parse(x, f"weight of puncture {v}") for v, x in enumerate(base))
+    p = tuple(t.backend.parse(x, f"perturbed weight: base at puncture {v}") for v, x in enumerate(base))
+    d = weight.direction
+    if d is not None:
+        if len(d) != len(p):
+            raise InputError(f"the direction of a perturbed weight has {len(d)} entries but the surface has {len(p)} punctures")
+        d = tuple(t.backend.parse(x, f"perturbed weight: direction at puncture {v}") for v, x in enumerate(d))
+    return PerturbedWeight(p, d)
+
+
+def _check_weight(t: DecoratedTriangulation, weight: Weight) -> Weight:
+    """``weight`` in ``t``'s numbers, checked to be a positive weight (for small t if perturbed)."""
+    weight = _exact_weight(t, weight)
     if isinstance(weight, PerturbedWeight):
-        if any(x < 0 for x in base) or not any(base):
+        p, d = weight.base, weight.direction
+        if any(x < 0 for x in p) or not any(p):
             raise InputError("the base point of a perturbed weight must be non-negative and non-zero")
+        for v, x in enumerate(p):
+            if x == 0 and d is not None and d[v] < 0:
+                raise InputError(
+                    f"the perturbed weight is negative at puncture {v} for small t (base 0, direction {d[v]}): "
+                    "the flip algorithm needs a positive weight"
+                )
         return weight
-    values = tuple(t.backend.parse(x, f"weight of puncture {v}") for v, x in enumerate(base))
-    if any(x <= 0 for x in values):
+    if any(x <= 0 for x in weight):
         raise InputError("the flip algorithm needs a positive weight (every horocycle length > 0)")
-    return values
+    return weight
+
+
+def _failing_edges(t: DecoratedTriangulation, weight: Weight) -> list[int]:
+    return [e for e, form in enumerate(edge_forms(t)) if sign_at(form, weight) < 0]
 
 
 def non_delaunay_edges(t: DecoratedTriangulation, weight: Weight) -> list[int]:
-    """Edges whose inequality fails at ``weight``."""
-    return [e for e, form in enumerate(edge_forms(t)) if sign_at(form, weight) < 0]
+    """Edges whose inequality fails at ``weight`` (exact numbers of any backend; no floats)."""
+    return _failing_edges(t, _exact_weight(t, weight))
 
 
 def is_delaunay(t: DecoratedTriangulation, weight: Weight) -> bool:
@@ -143,17 +169,47 @@ def flip_to_delaunay(
     terminates at every positive weight (Penner); at a :class:`PerturbedWeight` it runs at an
     honest positive weight ``w(t)`` for small ``t``.  ``max_flips`` only guards against bugs.
     """
+    current, flips, _forms = delaunay_with_forms(t, weight, max_flips)
+    return current, flips
+
+
+class _CornersOnDemand:
+    """``k(g)`` computed when asked, for the few half-edges around one flip."""
+
+    __slots__ = ("t", "sums")
+
+    def __init__(self, t: DecoratedTriangulation):
+        self.t, self.sums = t, t.angle_sums()
+
+    def __getitem__(self, g: int) -> Any:
+        return self.t.corner(g) / self.sums[self.t.corner_vertex(g)]
+
+
+def delaunay_with_forms(
+    t: DecoratedTriangulation, weight: Weight, max_flips: int = 100_000
+) -> tuple[DecoratedTriangulation, list[int], tuple[Form, ...]]:
+    """:func:`flip_to_delaunay`, also returning the edge forms of the result.
+
+    After a flip of ``e`` in the square ``a, b, c, d`` only the forms of ``e, a, b, c, d`` change
+    (the others see the same two triangles), so only those are recomputed.
+    """
     weight = _check_weight(t, weight)
     flips: list[int] = []
     current = t
+    forms = list(edge_forms(t))
+    signs = [sign_at(f, weight) for f in forms]
     while True:
-        bad = non_delaunay_edges(current, weight)
-        if not bad:
-            return current, flips
+        bad = next((e for e, s in enumerate(signs) if s < 0), None)
+        if bad is None:
+            return current, flips, tuple(forms)
         if len(flips) >= max_flips:
             raise InternalError(f"the flip algorithm did not terminate within {max_flips} flips")
-        e = bad[0]
-        if current.is_self_folded(e):
-            raise InternalError(f"self-folded edge {e} is not Delaunay, which the theory rules out")
-        current = current.flip(e)
-        flips.append(e)
+        if current.is_self_folded(bad):
+            raise InternalError(f"self-folded edge {bad} is not Delaunay, which the theory rules out")
+        current = current.flip(bad)
+        flips.append(bad)
+        corners = _CornersOnDemand(current)
+        for h in (bad, current.next(bad), current.prev(bad), current.next(~bad), current.prev(~bad)):
+            e = current.edge(h)
+            forms[e] = edge_form(current, e, corners)
+            signs[e] = sign_at(forms[e], weight)

@@ -25,7 +25,7 @@ import json
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..errors import FormatError, TriangulationError
+from ..errors import FormatError, InputError, LengthError, TriangulationError
 from ..numbers import format_rational, parse_rational
 from .triangulation import DecoratedTriangulation, half_edge_label
 
@@ -81,19 +81,19 @@ def read_surface(path: str | Path, backend: Any = None) -> DecoratedTriangulatio
     """Read a surface file (format detected from its content)."""
     path = Path(path)
     try:
-        text = path.read_text()
+        text = path.read_text(encoding="utf-8")
     except OSError as error:
         raise FormatError(f"cannot read {path}: {error.strerror}") from None
+    except UnicodeDecodeError as error:
+        raise FormatError(f"{path}: not a text file (byte {error.start} is not UTF-8); a surface file is JSON") from None
     try:
         data = json.loads(text)
     except json.JSONDecodeError as error:
         raise FormatError(f"{path}: malformed JSON at line {error.lineno}, column {error.colno}: {error.msg}") from None
     try:
         return from_data(data, backend)
-    except TriangulationError as error:
+    except InputError as error:
         raise type(error)(f"{path}: {error}") from None
-    except FormatError as error:
-        raise FormatError(f"{path}: {error}") from None
 
 
 def write_surface(t: DecoratedTriangulation, path: str | Path, fmt: str = "hyperfan") -> None:
@@ -156,11 +156,16 @@ def _from_halfedges(data: Mapping, backend: Any) -> DecoratedTriangulation:
         tail.append(record.get("puncture"))
     for i in range(count):
         j = partner[i]
-        if j == i or partner[j] != i:
+        if j == i:
+            raise TriangulationError(f"half-edge {i} is its own partner; partners are the two different halves of an edge")
+        if partner[j] != i:
             raise TriangulationError(f"half-edge {i}: partner {j} does not name {i} as its partner")
     for i in range(count):
-        if successor[successor[successor[i]]] != i:
-            raise TriangulationError(f"half-edge {i}: following successors does not close a triangle after three steps")
+        steps = _cycle_length(successor, i)
+        if steps != 3:
+            raise TriangulationError(
+                f"half-edge {i}: following successors from it {_describe_cycle(steps)}, so its face is not a triangle"
+            )
     if len(set(successor)) != count:
         raise TriangulationError("two half-edges have the same successor")
     # label half-edges: edge k for the k-th partner pair in order, lower number forwards
@@ -173,6 +178,8 @@ def _from_halfedges(data: Mapping, backend: Any) -> DecoratedTriangulation:
         label[i], label[partner[i]] = e, ~e
         a = parse_rational(records[i]["length"], backend, f"length of half-edge {i}")
         b = parse_rational(records[partner[i]]["length"], backend, f"length of half-edge {partner[i]}")
+        if a <= 0:
+            raise LengthError(f"length of half-edge {i} is {format_rational(a)}; Penner lengths must be positive")
         if a != b:
             raise TriangulationError(f"half-edges {i} and {partner[i]} are partners but have lengths {records[i]['length']} and {records[partner[i]]['length']}")
         lengths.append(records[i]["length"])
@@ -243,8 +250,11 @@ def _from_polymake(data: Mapping, backend: Any) -> DecoratedTriangulation:
         if h in seen:
             continue
         face = (h, nxt[h], nxt[nxt[h]])
-        if nxt[face[2]] != h:
-            raise TriangulationError(f"inconsistent DCEL: the face of half-edge {h} is not a triangle")
+        steps = _cycle_length(nxt, h)
+        if steps != 3:
+            raise TriangulationError(
+                f"inconsistent DCEL: the face of half-edge {h} is not a triangle (following next from it {_describe_cycle(steps)})"
+            )
         seen.update(face)
         faces.append(tuple(ours(g) for g in face))
     # consistency of heads: head(h) must be the tail of next(h) = head of twin(next h)
@@ -256,6 +266,20 @@ def _from_polymake(data: Mapping, backend: Any) -> DecoratedTriangulation:
     punctures = [[head[2 * i + 1], head[2 * i]] for i in range(num_edges)]
     # coordinates may be strings or JSON numbers; the number layer refuses floats clearly
     return DecoratedTriangulation(faces, list(coords), punctures, backend)
+
+
+def _cycle_length(successor: Mapping[int, int] | list[int], start: int, limit: int = 4) -> int:
+    """Steps until ``successor`` returns to ``start`` (at most ``limit``: 'longer')."""
+    h, steps = successor[start], 1
+    while h != start and steps < limit:
+        h, steps = successor[h], steps + 1
+    return steps
+
+
+def _describe_cycle(steps: int) -> str:
+    if steps < 3:
+        return f"returns to it after {steps} step{'s' if steps > 1 else ''}"
+    return "does not return to it after three steps"
 
 
 def _strip_dimensions(items: list) -> list:

@@ -170,7 +170,7 @@ def _standard_faces(genus: int, punctures: int) -> list[tuple[int, int, int]]:
             faces = []
             for k in range(1, m - 1):
                 first = boundary[0] if k == 1 else diagonal[k]
-                last = ~boundary[m - 1] if k + 1 == m - 1 else ~diagonal[k + 1]
+                last = boundary[m - 1] if k + 1 == m - 1 else ~diagonal[k + 1]
                 faces.append((first, boundary[k], last))
             have, label = 1, 2 * genus + m - 3
     while have < punctures:

@@ -367,7 +367,7 @@ def _rotate_to_min(face: Face) -> Face:
 def _check_faces(faces: list[tuple]) -> int:
     if not faces:
         raise TriangulationError("the triangulation is empty: it has no faces")
-    seen: dict[int, int] = {}
+    seen: dict[int, list[int]] = {}
     for index, face in enumerate(faces):
         if len(face) != 3:
             raise TriangulationError(
@@ -376,12 +376,22 @@ def _check_faces(faces: list[tuple]) -> int:
         for h in face:
             if isinstance(h, bool) or not isinstance(h, int):
                 raise TriangulationError(f"face {index}: {h!r} is not a half-edge (an integer e or ~e)")
-            if h in seen:
-                raise TriangulationError(
-                    f"half-edge {half_edge_label(h)} appears twice (faces {seen[h]} and {index}): each edge must be glued "
-                    f"once as {edge_of(h)} and once as ~{edge_of(h)}; gluing two sides in the same direction is not orientable"
-                )
-            seen[h] = index
+            seen.setdefault(h, []).append(index)
+    for h, where in seen.items():
+        if len(where) < 2:
+            continue
+        label, e = half_edge_label(h), edge_of(h)
+        places = " and ".join(f"face {i}" for i in where) if len(set(where)) == len(where) else f"face {where[0]}"
+        if ~h in seen:
+            raise TriangulationError(
+                f"half-edge {label} is repeated: it appears {len(where)} times ({places}), "
+                f"but each half-edge label must be used exactly once"
+            )
+        raise TriangulationError(
+            f"the gluing is not orientable: edge {e} glues two sides in the same direction "
+            f"(half-edge {label} appears {len(where)} times, in {places}, and {half_edge_label(~h)} nowhere); "
+            f"each edge must be used once as {e} and once as ~{e}"
+        )
     for h in seen:
         if ~h not in seen:
             raise TriangulationError(f"half-edge {half_edge_label(h)} has no twin: {half_edge_label(~h)} appears in no face")
@@ -472,23 +482,28 @@ def _read_punctures(t: DecoratedTriangulation, punctures: Sequence[Sequence[int]
     scanned = _scan_numbering(t)
     if punctures is None:
         return tuple(scanned)
-    if len(punctures) != t.num_edges or any(len(p) != 2 for p in punctures):
-        raise TriangulationError(
-            f"the puncture numbering must give, for each of the {t.num_edges} edges e, [tail of e, tail of ~e]"
-        )
+    shape = f"the puncture numbering must give, for each of the {t.num_edges} edges e, [tail of e, tail of ~e]"
+    if isinstance(punctures, (str, bytes)) or not isinstance(punctures, Sequence):
+        raise TriangulationError(f"{shape}, not {punctures!r}")
+    if len(punctures) != t.num_edges:
+        raise TriangulationError(f"{shape}; got {len(punctures)} entries")
     for e, pair in enumerate(punctures):
+        if isinstance(pair, (str, bytes)) or not isinstance(pair, Sequence) or len(pair) != 2:
+            raise TriangulationError(f"{shape}; the entry of edge {e} is {pair!r}")
         for x in pair:
             if isinstance(x, bool) or not isinstance(x, int):
                 raise TriangulationError(f"puncture numbering of edge {e}: {x!r} is not an integer")
     tails = _tails_from_ends(punctures, t.num_edges)
     count = max(scanned) + 1
-    relation: dict[int, int] = {}
+    relation: dict[int, int] = {}  # scanned puncture -> the number given to it
+    witness: dict[int, int] = {}  # scanned puncture -> the first half-edge starting there
     for h in t.half_edges:
         v = scanned[h]
+        witness.setdefault(v, h)
         if relation.setdefault(v, tails[h]) != tails[h]:
             raise TriangulationError(
-                f"puncture numbering is inconsistent: half-edges {half_edge_label(h)} and others start at the same puncture "
-                f"but are numbered {relation[v]} and {tails[h]}"
+                f"puncture numbering is inconsistent: half-edges {half_edge_label(witness[v])} and {half_edge_label(h)} "
+                f"start at the same puncture but are numbered {relation[v]} and {tails[h]}"
             )
     if sorted(relation.values()) != list(range(count)):
         raise TriangulationError(

@@ -1,0 +1,79 @@
+"""A small exact double description for cones inside the positive orthant.
+
+Every cone of a surface fan is ``{w >= 0 : f . w >= 0 for f in forms}``.  For such cones this
+module is the fast path: the Motzkin double description started from the orthant (whose
+extreme rays are the unit vectors), adding one form at a time, in Python integers.  It is
+about five times faster than a round trip through pycddlib's GMP arithmetic on the cones of
+the 6-punctured sphere (fewer than twenty rays in dimension six), and the test suite checks
+it against cdd on random surfaces.
+
+Why it is exact.  The invariant is that ``rays`` is the set of extreme rays (primitive
+integer vectors) of the cone ``P`` of the constraints added so far, with ``zero_sets[i]`` the
+bitmask of the constraints tight at ``rays[i]``.  Adding ``f``: rays with ``f >= 0`` stay; a
+ray with ``f < 0`` goes; the new extreme rays on ``f = 0`` are exactly the combinations
+``(f.r) s - (f.s) r`` of *adjacent* pairs ``r`` (``f > 0``) and ``s`` (``f < 0``) (Motzkin et al.,
+1953; Fukuda and Prodon, 1996).  ``P`` is pointed (it lies in the orthant), so ``r`` and ``s``
+are adjacent iff no third extreme ray is tight on every constraint tight at both, i.e. iff
+the smallest face containing both has no other extreme ray (the combinatorial test, exact,
+no rank computation); such a face is cut out by at least ``n - 2`` tight constraints, a
+cheap necessary condition tested first.  All arithmetic is on integers, divided by their gcd.
+"""
+
+from __future__ import annotations
+
+import math
+from operator import mul
+from typing import Sequence
+
+IntVector = tuple[int, ...]
+
+__all__ = ["extreme_rays_in_orthant"]
+
+
+def extreme_rays_in_orthant(forms: Sequence[IntVector], ambient_dim: int) -> list[IntVector]:
+    """Extreme rays (primitive integer vectors) of ``{w >= 0 : f . w >= 0 for f in forms}``.
+
+    >>> sorted(extreme_rays_in_orthant([(1, 1, -1), (-1, 1, 1), (1, -1, 1)], 3))
+    [(0, 1, 1), (1, 0, 1), (1, 1, 0)]
+    >>> extreme_rays_in_orthant([(-1, -1)], 2)
+    []
+    """
+    n = ambient_dim
+    rays: list[IntVector] = [tuple(int(i == j) for j in range(n)) for i in range(n)]
+    everything = (1 << n) - 1
+    zero_sets = [everything ^ (1 << i) for i in range(n)]
+    for k, form in enumerate(forms):
+        bit = 1 << (n + k)
+        values = [sum(map(mul, form, r)) for r in rays]
+        negative = [i for i, v in enumerate(values) if v < 0]
+        if not negative:
+            zero_sets = [z | bit if values[i] == 0 else z for i, z in enumerate(zero_sets)]
+            continue
+        positive = [i for i, v in enumerate(values) if v > 0]
+        new_rays, new_zero_sets = [], []
+        for i, v in enumerate(values):
+            if v >= 0:
+                new_rays.append(rays[i])
+                new_zero_sets.append(zero_sets[i] | bit if v == 0 else zero_sets[i])
+        for i in positive:
+            zi, vi, ri = zero_sets[i], values[i], rays[i]
+            for j in negative:
+                common = zi & zero_sets[j]
+                # a 2-face is cut out by at least n - 2 tight constraints: a cheap necessary test
+                if common.bit_count() < n - 2:
+                    continue
+                on_face = 0  # rays tight wherever both are; i and j themselves count
+                for z in zero_sets:
+                    if z & common == common:
+                        on_face += 1
+                        if on_face > 2:
+                            break
+                if on_face > 2:
+                    continue  # not adjacent: a third ray lies on their smallest common face
+                vj, rj = values[j], rays[j]
+                combined = [vi * b - vj * a for a, b in zip(ri, rj)]
+                g = math.gcd(*combined)
+                new_rays.append(tuple(x // g for x in combined) if g > 1 else tuple(combined))
+                new_zero_sets.append(common | bit)
+        rays, zero_sets = new_rays, new_zero_sets
+    return rays

@@ -1,0 +1,162 @@
+"""``hyperfan cone`` and ``hyperfan convert``: through ``python -m hyperfan`` (a real
+process) and through ``hyperfan.cli.main.main`` (in-process)."""
+
+from __future__ import annotations
+
+import json
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from hyperfan.cli.main import main
+from hyperfan.surface.formats import FORMATS, detect_format, from_data, read_surface, write_surface
+from hyperfan.surface.library import hexagonal_torus, thrice_punctured_sphere
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+
+
+def run(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "hyperfan", *args], capture_output=True, text=True, timeout=120)
+
+
+def parse_cone_output(text: str) -> dict:
+    """Rays, and per facet (normal, ray indices, weakly Delaunay edges), from ``hyperfan cone``."""
+    lines = text.splitlines()
+    header = next(line for line in lines if line.startswith("cone: dimension"))
+    dim = int(re.match(r"cone: dimension (\d+) of", header).group(1))
+    i = next(k for k, line in enumerate(lines) if line.startswith("rays ("))
+    count = int(re.match(r"rays \((\d+)\)", lines[i]).group(1))
+    rays = [tuple(int(x) for x in lines[i + 1 + k].split(":")[1].split()) for k in range(count)]
+    j = next(k for k, line in enumerate(lines) if line.startswith("facets ("))
+    facets = []
+    for line in lines[j + 1 :]:
+        normal, ray_ids, edges = (part.strip() for part in line.split("|"))
+        facets.append((tuple(map(int, normal.split())), tuple(map(int, ray_ids.split())), edges.replace("(orthant boundary)", "").split()))
+    return {"dim": dim, "rays": rays, "facets": facets}
+
+
+def test_cone_of_the_pin_cushion_in_a_subprocess():
+    """Thesis 5.1: the central triangle; on each facet w_i = w_j + w_k exactly one edge, the one
+    opposite puncture i, is weakly Delaunay (its inequality is w_i <= w_j + w_k)."""
+    result = run("cone", str(EXAMPLES / "thrice_punctured_sphere.json"))
+    assert result.returncode == 0, result.stderr
+    out = parse_cone_output(result.stdout)
+    assert out["dim"] == 3 and sorted(out["rays"]) == [(0, 1, 1), (1, 0, 1), (1, 1, 0)]
+    t = thrice_punctured_sphere()
+    assert len(out["facets"]) == 3
+    for normal, ray_ids, edges in out["facets"]:
+        i = normal.index(-1)
+        assert sorted(normal) == [-1, 1, 1]
+        assert all(sum(a * b for a, b in zip(normal, out["rays"][r])) == 0 for r in ray_ids) and len(ray_ids) == 2
+        (e,) = edges
+        assert {t.tail(int(e)), t.head(int(e)), i} == {0, 1, 2}  # the edge opposite puncture i
+
+
+def test_cone_of_the_hexagonal_torus_needs_three_flips_per_facet(capsys):
+    assert main(["cone", str(EXAMPLES / "hexagonal_torus.json")]) == 0
+    out = parse_cone_output(capsys.readouterr().out)
+    assert sorted(out["rays"]) == [(0, 1, 1), (1, 0, 1), (1, 1, 0)]
+    assert sorted(len(edges) for _, _, edges in out["facets"]) == [3, 3, 3]
+    # the three sides share one facet, the spokes to either kind of corner the other two (5.2)
+    assert ["0", "1", "2"] in [sorted(edges) for _, _, edges in out["facets"]]
+
+
+@pytest.mark.parametrize(
+    "lengths, dim, kind",
+    [
+        ([1, 1, 1, 1, 1, 1, 1, 2, 3], 1, "lower-dimensional"),
+        ([1, 1, 1, 1, 1, 1, 1, 3, 3], 0, "{0} (empty)"),
+    ],
+)
+def test_cone_reports_lower_dimensional_and_empty_cones(tmp_path, capsys, lengths, dim, kind):
+    """The hexagonal torus lengths of tests/surface/test_thesis_single_triangulations.py."""
+    path = tmp_path / "torus.json"
+    write_surface(hexagonal_torus(lengths), path)
+    assert main(["cone", str(path)]) == 0
+    text = capsys.readouterr().out
+    assert f"cone: dimension {dim} of 3, {kind}" in text
+    assert parse_cone_output(text)["rays"] == ([(2, 3, 5)] if dim == 1 else [])
+
+
+def test_cone_of_a_ray_names_no_edges_that_vanish_on_the_whole_cone(tmp_path, capsys):
+    path = tmp_path / "torus.json"
+    write_surface(hexagonal_torus([1, 1, 1, 1, 1, 1, 1, 2, 3]), path)
+    assert main(["cone", str(path)]) == 0
+    (facet,) = parse_cone_output(capsys.readouterr().out)["facets"]
+    assert not {"0", "1", "7", "8"} & set(facet[2])  # these four vanish on the whole ray
+
+
+@pytest.mark.parametrize("target", FORMATS)
+def test_convert_in_a_subprocess_round_trips(tmp_path, target):
+    t = thrice_punctured_sphere(["1", "3/2", "2"]).flip(1)  # punctures not by the scanning rule
+    source = tmp_path / "in.json"
+    write_surface(t, source, "halfedges")
+    result = run("convert", str(source), "--to", target)
+    assert result.returncode == 0, result.stderr
+    printed = from_data(json.loads(result.stdout))
+    assert printed == t and printed.punctures() == t.punctures()
+    assert detect_format(json.loads(result.stdout)) == target
+    out = tmp_path / "out.json"
+    result = run("convert", str(source), "--to", target, "-o", str(out))
+    assert result.returncode == 0 and result.stdout == ""
+    assert read_surface(out) == t and read_surface(out).punctures() == t.punctures()
+
+
+def test_convert_defaults_to_hyperfan_format(capsys):
+    assert main(["convert", str(EXAMPLES / "tetrahedron_halfedges.json")]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert set(data) == {"triangulation", "lengths", "punctures"}
+    assert data["triangulation"].count("(") == 4
+
+
+def test_convert_refuses_an_unknown_format(capsys):
+    with pytest.raises(SystemExit) as caught:
+        main(["convert", str(EXAMPLES / "tetrahedron.json"), "--to", "sage"])
+    assert caught.value.code == 2
+    assert "invalid choice: 'sage'" in capsys.readouterr().err
+
+
+def test_bad_input_exits_2_without_a_traceback_in_a_subprocess(tmp_path):
+    path = tmp_path / "bad.json"
+    path.write_text('{"triangulation": "(0,1,2)(~0,~2,~1)", "lengths": [1, 1.5, 1]}')
+    for command in ("cone", "convert"):
+        result = run(command, str(path))
+        assert result.returncode == 2
+        assert result.stdout == ""
+        assert result.stderr.strip() == (
+            f'hyperfan {command}: error: {path}: length of edge 1: 1.5 is a float, which is not exact; '
+            'write it as a fraction string such as "3/2"'
+        )
+    path.write_text('{"triangulation": "(0,1,2)(0,~2,~1)", "lengths": [1, 1, 1]}')
+    result = run("cone", str(path))
+    assert result.returncode == 2 and "not orientable" in result.stderr and "Traceback" not in result.stderr
+
+
+@pytest.mark.parametrize("command, words", [("cone", ["rays", "facets", "weakly Delaunay"]), ("convert", ["--to", "hyperfan,halfedges,polymake", "--output"])])
+def test_help(command, words, capsys):
+    with pytest.raises(SystemExit) as caught:
+        main([command, "--help"])
+    assert caught.value.code == 0
+    text = capsys.readouterr().out
+    assert text.startswith(f"usage: hyperfan {command}")
+    for word in words:
+        assert word in text
+
+
+def test_help_in_a_subprocess_lists_the_commands():
+    result = run("--help")
+    assert result.returncode == 0
+    for command in ("cone", "convert"):
+        assert re.search(rf"^\s+{command}\s", result.stdout, re.M)
+    result = run("cone", "--help")
+    assert result.returncode == 0 and result.stdout.startswith("usage: hyperfan cone")
+
+
+def test_console_script_is_the_same_entry_point():
+    import tomllib
+
+    pyproject = tomllib.loads((EXAMPLES.parent / "pyproject.toml").read_text())
+    assert pyproject["project"]["scripts"]["hyperfan"] == "hyperfan.cli.main:main"

@@ -1,0 +1,43 @@
+"""The fast double description of cones in the orthant against pycddlib's."""
+
+from __future__ import annotations
+
+import pytest
+
+from hyperfan.polyhedra.cone import Cone
+from hyperfan.secondary.triangulation_cone import triangulation_cone
+from hyperfan.surface.library import random_surface, sphere, tetrahedron
+
+
+def both(forms, n):
+    unit = [tuple(int(i == j) for j in range(n)) for i in range(n)]
+    return Cone.in_orthant(forms, n), Cone.from_inequalities(list(forms) + unit, ambient_dim=n)
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_random_surface_cones_agree_with_cdd(seed):
+    genus, punctures = [(0, 4), (0, 5), (1, 2), (1, 3), (2, 1), (0, 3)][seed % 6]
+    t = random_surface(genus, punctures, seed=seed)
+    for step in range(4):  # the triangulation and a few flips of it: full, lower-dim and {0} cones
+        forms = triangulation_cone(t).integer_forms
+        fast, reference = both(forms, t.num_punctures)
+        assert fast == reference
+        assert fast.facets == reference.facets
+        assert fast.facet_incidences == reference.facet_incidences
+        flippable = [e for e in range(t.num_edges) if t.is_flippable(e)]
+        t = t.flip(flippable[(seed + step) % len(flippable)])
+
+
+def test_degenerate_inputs():
+    fast, reference = both([(-1, -1, -1)], 3)
+    assert fast == reference and fast.dim == 0
+    fast, reference = both([(1, -1, 0), (-1, 1, 0)], 3)  # an implicit equation
+    assert fast == reference and fast.dim == 2
+    fast, reference = both([], 4)
+    assert fast == Cone.orthant(4) == reference
+
+
+def test_standard_cones():
+    for t in (tetrahedron(), sphere(6), tetrahedron([1, 2, 3, 4, 5, 6])):
+        fast, reference = both(triangulation_cone(t).integer_forms, t.num_punctures)
+        assert fast == reference and fast.facets == reference.facets
