@@ -9,11 +9,11 @@ integers again.  Costs are those of fraction-free Gaussian elimination, polynomi
 from __future__ import annotations
 
 from fractions import Fraction
-from typing import Sequence
+from typing import Any, Optional, Sequence
 
 import flint
 
-from . import primitive_integer_vector
+from . import primitive_integer_vector, to_fraction
 
 IntVector = tuple[int, ...]
 
@@ -23,6 +23,14 @@ def rank(vectors: Sequence[Sequence[int]]) -> int:
     if not vectors:
         return 0
     return flint.fmpz_mat([list(v) for v in vectors]).rank()
+
+
+def products(rows: Sequence[Sequence[int]], columns: Sequence[Sequence[int]]) -> list[list[int]]:
+    """The matrix of scalar products ``rows[i] . columns[j]`` (one FLINT multiplication)."""
+    if not rows or not columns:
+        return [[] for _ in rows]
+    result = flint.fmpz_mat([list(r) for r in rows]) * flint.fmpz_mat([list(c) for c in columns]).transpose()
+    return _to_ints(result)
 
 
 def _to_ints(matrix: "flint.fmpz_mat") -> list[list[int]]:
@@ -71,3 +79,24 @@ def project_orthogonally(
         entries = [Fraction(int(x.p), int(x.q)) for x in projected.entries()]
         result.append(primitive_integer_vector(entries))
     return result
+
+
+def solve(rows: Sequence[Sequence[int]], rhs: Sequence[Any]) -> Optional[list[Any]]:
+    """The x with ``rows[i] . x = rhs[i]`` for all i, for integer rows of full column rank and
+    exact rational right-hand sides (any backend); ``None`` if there is no solution.  The
+    answer is in FLINT's ``fmpq`` (through the normal equations, then checked exactly)."""
+    matrix = flint.fmpq_mat([list(r) for r in rows])
+    column = flint.fmpq_mat([[to_fmpq(b)] for b in rhs])
+    transpose = matrix.transpose()
+    x = (transpose * matrix).solve(transpose * column)
+    if matrix * x != column:
+        return None
+    return list(x.entries())
+
+
+def to_fmpq(value: Any) -> "flint.fmpq":
+    """An exact rational of any backend as FLINT's ``fmpq``."""
+    if isinstance(value, flint.fmpq):
+        return value
+    frac = to_fraction(value)
+    return flint.fmpq(frac.numerator, frac.denominator)
