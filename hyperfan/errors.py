@@ -22,6 +22,11 @@ class NumberError(InputError):
     """A number is not an exact rational (a float, a malformed string, ...)."""
 
 
+class BackendUnavailableError(NumberError):
+    """An arithmetic backend was asked for whose library is not installed (the message names
+    the pip extra that installs it)."""
+
+
 class TriangulationError(InputError):
     """The combinatorics of a triangulation are inconsistent or not a hyperbolic surface."""
 
@@ -36,6 +41,14 @@ class FormatError(InputError):
 
 class FlipError(InputError):
     """An edge cannot be flipped (its two sides are the same triangle)."""
+
+
+class PointConfigurationError(InputError):
+    """A planar point configuration is not acceptable (repeated points, all points on a line, ...)."""
+
+
+class CertificateError(InputError):
+    """A polytopality certificate does not prove what it claims (the message says which check failed)."""
 
 
 class InternalError(HyperfanError, RuntimeError):

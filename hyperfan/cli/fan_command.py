@@ -7,8 +7,11 @@ import shlex
 import sys
 import time
 
+from ..numbers import DEFAULT_BACKEND, available_backends
+from ..errors import InputError
 from ..secondary.fan_file import write_fan
 from ..secondary.traversal import secondary_fan
+from .fan_scale import add_scale_arguments, run_scale, uses_scale
 from ..surface.formats import read_surface
 
 
@@ -25,6 +28,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "--check", action="store_true", help="cross every interior facet and check where it leads (slower self-test)"
     )
     fan.add_argument("--quiet", action="store_true", help="no progress display")
+    fan.add_argument(
+        "--arithmetic",
+        choices=available_backends(),
+        default=DEFAULT_BACKEND,
+        help=f"exact rationals to compute with (default {DEFAULT_BACKEND}; gmpy2 and sympy need "
+        "pip install 'hyperfan[backends]'); the fan is the same with every one",
+    )
+    add_scale_arguments(fan)
     fan.set_defaults(func=run_fan)
 
 
@@ -48,13 +59,18 @@ class Progress:
 
 def run_fan(args: argparse.Namespace) -> int:
     surface = read_surface(args.surface)
+    if surface.backend.name != args.arithmetic:
+        surface = surface.with_backend(args.arithmetic)
     progress = Progress(sys.stderr.isatty() and not args.quiet)
+    if uses_scale(args):
+        return run_scale(surface, args, progress)
     try:
         fan = secondary_fan(surface, progress=progress, cross_every_facet=args.check)
     finally:
         progress.close()
     for key, value in fan.summary().items():
         print(f"{key + ':':32} {value}")
+    print(f"{'arithmetic:':32} {fan.surface.backend.name}")
     if args.output:
         command = "hyperfan fan " + " ".join(shlex.quote(a) for a in sys.argv[2:]) if len(sys.argv) > 2 else None
         write_fan(fan, args.output, command=command)

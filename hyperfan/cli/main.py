@@ -15,7 +15,7 @@ from typing import Sequence
 from .. import __version__
 from ..errors import HyperfanError, InputError
 
-COMMAND_MODULES = ["surface_commands", "fan_command"]
+COMMAND_MODULES = ["surface_commands", "fan_command", "plot_commands", "interactive", "bench_command", "polyhedra_commands", "census_command", "planar_command"]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -7,7 +7,8 @@ triangulation built with one backend computes with that backend's numbers all th
 through flips, edge inequalities and cones, and a new backend is one small class here.
 
 python-flint's ``fmpq`` is the default; Python's :class:`fractions.Fraction` is always
-available.  Floats are refused, because a float is not the number its user meant:
+available; gmpy2's ``mpq`` and sympy's ``Rational`` come with the extra ``backends``
+(:mod:`.optional_backends`).  Floats are refused, because a float is not the number its user meant:
 
 >>> parse_rational("7/5")
 7/5
@@ -34,6 +35,8 @@ __all__ = [
     "Backend",
     "available_backends",
     "get_backend",
+    "register_backend",
+    "register_number_type",
     "parse_rational",
     "to_fraction",
     "format_rational",
@@ -168,6 +171,27 @@ def parse_rational(value: Any, backend: str | Backend | None = None, what: str =
     return get_backend(backend).parse(value, what)
 
 
+# type -> exact (numerator, denominator) as Python ints: fast paths of to_fraction and
+# primitive_integer_vector for the optional backends' types (and their subclasses)
+_PAIRS: dict[type, Callable[[Any], tuple[int, int]]] = {}
+_PAIR_OF_SUBCLASS: dict[type, Any] = {}
+
+
+def register_number_type(kind: type, numerator_denominator: Callable[[Any], tuple[int, int]]) -> None:
+    """Let :func:`to_fraction` read numbers of ``kind`` (and its subclasses) directly:
+    ``numerator_denominator(x)`` gives Python ints ``(p, q)``, ``q > 0``, with ``x == p/q``."""
+    _PAIRS[kind] = numerator_denominator
+    _PAIR_OF_SUBCLASS.clear()
+
+
+def _pair_function(kind: type) -> Any:
+    found = _PAIR_OF_SUBCLASS.get(kind, _PAIR_OF_SUBCLASS)
+    if found is _PAIR_OF_SUBCLASS:
+        found = next((_PAIRS[base] for base in kind.__mro__ if base in _PAIRS), None)
+        _PAIR_OF_SUBCLASS[kind] = found
+    return found
+
+
 def to_fraction(value: Any) -> Fraction:
     """The :class:`Fraction` equal to an exact rational of any backend."""
     if isinstance(value, Fraction):
@@ -178,6 +202,9 @@ def to_fraction(value: Any) -> Fraction:
         return Fraction(int(value.p), int(value.q))
     if isinstance(value, flint.fmpz):
         return Fraction(int(value))
+    pair = _pair_function(type(value)) if _PAIRS else None
+    if pair is not None:
+        return Fraction(*pair(value))
     if isinstance(value, Rational):
         return Fraction(int(value.numerator), int(value.denominator))
     num = getattr(value, "numerator", None)
@@ -205,6 +232,9 @@ def _numerator_denominator(x: Any) -> tuple[int, int]:
         return int(x.p), int(x.q)
     if kind is Fraction:
         return x.numerator, x.denominator
+    pair = _pair_function(kind) if _PAIRS else None
+    if pair is not None:
+        return pair(x)
     frac = to_fraction(x)
     return frac.numerator, frac.denominator
 
@@ -231,3 +261,6 @@ def dot(a: Sequence[Any], b: Sequence[Any]) -> Any:
         if x and y:
             total = total + x * y
     return total
+
+
+from . import optional_backends  # noqa: E402,F401  (registers gmpy2 and sympy; imports neither)

@@ -100,3 +100,18 @@ def to_fmpq(value: Any) -> "flint.fmpq":
         return value
     frac = to_fraction(value)
     return flint.fmpq(frac.numerator, frac.denominator)
+
+
+class IntegerMatrix:
+    """An integer matrix converted to FLINT once, for many products with vectors."""
+
+    def __init__(self, rows: Sequence[Sequence[int]], ambient_dim: int):
+        self.num_rows = len(rows)
+        self._matrix = flint.fmpz_mat([list(r) for r in rows]) if rows else None
+        self.ambient_dim = ambient_dim
+
+    def times(self, vector: Sequence[int]) -> list[int]:
+        """The scalar products of every row with ``vector`` (integers)."""
+        if self._matrix is None:
+            return []
+        return [int(x) for x in (self._matrix * flint.fmpz_mat([[int(x)] for x in vector])).entries()]

@@ -9,13 +9,13 @@ nowhere else.
 
 from __future__ import annotations
 
-from typing import Sequence
+from typing import Optional, Sequence
 
 import cdd
 import cdd.gmp
 
 from ..errors import InternalError
-from ..numbers import primitive_integer_vector
+from ..numbers import get_backend, primitive_integer_vector, to_fraction
 
 IntVector = tuple[int, ...]
 
@@ -77,3 +77,48 @@ def inequalities_of(
     if any(any(v) for v in affine):
         raise InternalError("cdd returned an affine inequality for a homogeneous cone")
     return [f for f in facets if any(f)], [e for e in equations if any(e)]
+
+
+def polyhedron_inequalities(
+    vertices: Sequence[Sequence[object]], rays: Sequence[IntVector], ambient_dim: int
+) -> tuple[list[IntVector], list[IntVector]]:
+    """The H-representation of ``conv(vertices) + cone(rays)``: facet inequalities and
+    equations as integer rows ``(b, a_1, ..., a_n)`` meaning ``b + a . x >= 0`` (``= 0``).
+
+    Vertices may have exact rational entries of any backend; they cross into cdd as
+    :class:`~fractions.Fraction`.
+    """
+    if not vertices:
+        raise InternalError("a polyhedron needs at least one vertex")
+    rows = [[1, *(to_fraction(x) for x in v)] for v in vertices] + [[0, *r] for r in rays]
+    matrix = cdd.gmp.matrix_from_array(rows, rep_type=cdd.RepType.GENERATOR)
+    ineqs = cdd.gmp.copy_inequalities(cdd.gmp.polyhedron_from_matrix(matrix))
+    lin = ineqs.lin_set
+    facets: list[IntVector] = []
+    equations: list[IntVector] = []
+    for index, row in enumerate(ineqs.array):
+        vec = primitive_integer_vector(row)
+        if not any(vec[1:]):
+            continue  # the trivial row 1 >= 0
+        (equations if index in lin else facets).append(vec)
+    return facets, equations
+
+
+def linear_program(
+    constraints: Sequence[Sequence[int]], objective: Sequence[int], maximize: bool = True
+) -> tuple[str, Optional[object], Optional[list[object]]]:
+    """Solve ``max (or min) c0 + c . x`` subject to ``b + A x >= 0`` exactly (cdd's GMP simplex).
+
+    ``constraints`` are integer rows ``(b, a_1, ..., a_n)``, ``objective`` is ``(c0, c_1, ...,
+    c_n)``.  Returns the status (``"optimal"``, ``"inconsistent"``, ``"unbounded"``, ...), the
+    optimal value and an optimal point, both in the default backend's exact rationals (None
+    unless optimal).
+    """
+    array = [list(r) for r in constraints] + [list(objective)]
+    program = cdd.gmp.linprog_from_array(array, obj_type=cdd.LPObjType.MAX if maximize else cdd.LPObjType.MIN)
+    cdd.gmp.linprog_solve(program)
+    status = program.status.name.lower()
+    if program.status != cdd.LPStatusType.OPTIMAL:
+        return status, None, None
+    backend = get_backend()
+    return status, backend.convert(program.obj_value), [backend.convert(x) for x in program.primal_solution]

@@ -141,7 +141,7 @@ class Cone:
     @cached_property
     def equations(self) -> tuple[IntVector, ...]:
         """A canonical basis of the orthogonal complement of the cone's linear span."""
-        return kernel([*self.rays, *self.lineality], self.ambient_dim) if (self.rays or self.lineality) else kernel([], self.ambient_dim)
+        return kernel([*self.rays, *self.lineality], self.ambient_dim)
 
     @cached_property
     def _facet_data(self) -> tuple[tuple[IntVector, frozenset[int]], ...]:

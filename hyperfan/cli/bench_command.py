@@ -1,0 +1,103 @@
+"""``hyperfan bench``: one table of exact-arithmetic backend ratios (time relative to flint).
+
+Run from the repository root (the default surfaces are ``examples/*.json``)::
+
+    hyperfan bench                      # ~1-2 minutes; writes benchmarks/results/backends.json, .csv
+    hyperfan bench --quick              # seconds; a smoke test
+    hyperfan bench --table benchmarks/results/backends.json --markdown   # the README's table
+
+The workloads and how the timing is done are described in :mod:`hyperfan.bench.workloads`
+and :mod:`hyperfan.bench.report`; ``python3 benchmarks/plot_flip_bits.py`` draws the flip
+series of the same run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from ..errors import InputError
+from ..numbers import available_backends
+
+DEFAULT_SURFACES = ["tetrahedron", "tetrahedron_generic", "torus3_polymake", "square_torus", "sphere5"]
+QUICK_SURFACES = ["thrice_punctured_sphere", "tetrahedron"]
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    bench = subparsers.add_parser(
+        "bench",
+        help="time the exact-arithmetic backends against each other (one table of ratios)",
+        description="Run the backend benchmarks once (fans of example surfaces, a Ptolemy flip sequence with growing "
+        "numbers, edge inequalities, the flip algorithm, cone conversions), print one table of times relative to "
+        "flint and write it to DIR/backends.json and DIR/backends.csv.  Every workload must give the same exact "
+        "answer with every backend.  The machine may be shared: compare ratios within one run.",
+    )
+    bench.add_argument("--quick", action="store_true", help="tiny workloads, one repeat (a smoke test, a few seconds)")
+    bench.add_argument(
+        "--backends",
+        default=",".join(available_backends()),
+        help=f"comma-separated backends to compare (default: {','.join(available_backends())})",
+    )
+    bench.add_argument(
+        "--surface",
+        action="append",
+        metavar="FILE",
+        help="a surface file whose fan is timed (repeatable; default: examples/{"
+        + ",".join(DEFAULT_SURFACES)
+        + "}.json, with --quick examples/{"
+        + ",".join(QUICK_SURFACES)
+        + "}.json)",
+    )
+    bench.add_argument("--repeat", type=int, help="timed runs per backend and workload (default 3, with --quick 1)")
+    bench.add_argument("--flips", type=int, help="length of the Ptolemy flip sequence in the table (default 1000, --quick 60)")
+    bench.add_argument("--series-flips", type=int, help="length of the flip series for the plot (default 2000, --quick 100)")
+    bench.add_argument("--output-dir", default="benchmarks/results", metavar="DIR", help="where to write (default benchmarks/results)")
+    bench.add_argument("--no-write", action="store_true", help="print the table only")
+    bench.add_argument("--markdown", action="store_true", help="print the table as markdown (with machine and command)")
+    bench.add_argument("--table", metavar="JSON", help="do not run: print the table of an earlier run's backends.json")
+    bench.set_defaults(func=run_bench)
+
+
+def run_bench(args: argparse.Namespace) -> int:
+    from ..bench import report as bench_report  # imported here: only this command needs it
+
+    if args.table:
+        try:
+            report = bench_report.load_report(args.table)
+        except (OSError, ValueError) as error:
+            raise InputError(f"cannot read {args.table}: {error}") from None
+        print(bench_report.format_markdown(report) if args.markdown else bench_report.format_table(report))
+        return 0
+    from ..bench.workloads import default_workloads
+
+    backends = [b.strip() for b in args.backends.split(",") if b.strip()]
+    unknown = [b for b in backends if b not in available_backends()]
+    if unknown or not backends:
+        raise InputError(f"unknown backend {', '.join(unknown) or '(none)'}; choose from {', '.join(available_backends())}")
+    names = QUICK_SURFACES if args.quick else DEFAULT_SURFACES
+    surfaces = args.surface or [f"examples/{name}.json" for name in names]
+    for path in surfaces:
+        if not Path(path).is_file():
+            raise InputError(f"surface file {path} not found (run from the repository root, or pass --surface FILE)")
+    repeats = args.repeat or (1 if args.quick else 3)
+    if repeats < 1:
+        raise InputError("--repeat must be at least 1")
+    flips = args.flips or (60 if args.quick else 1000)
+    series_flips = args.series_flips or (100 if args.quick else 2000)
+    workloads = default_workloads(surfaces, flips)
+    command = bench_report.command_line(sys.argv[1:] if sys.argv[1:2] == ["bench"] else ["bench"])
+    report = bench_report.run_report(
+        workloads,
+        backends,
+        repeats,
+        series_flips,
+        series_block=max(1, series_flips // 40),
+        command=command,
+        log=lambda line: print(line, file=sys.stderr, flush=True),
+    )
+    print(bench_report.format_markdown(report) if args.markdown else bench_report.format_table(report))
+    if not args.no_write:
+        json_path, csv_path = bench_report.write_report(report, args.output_dir)
+        print(f"written: {json_path} and {csv_path}")
+    return 0

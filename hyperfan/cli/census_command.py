@@ -1,0 +1,48 @@
+"""``hyperfan census SPEC``: one table row per surface of a family (issue 8)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from dataclasses import asdict
+
+from ..secondary.census import format_table, read_spec, run_census
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    census = subparsers.add_parser(
+        "census",
+        help="secondary fans of a family of surfaces, one table row each",
+        description="Compute the secondary fans of the surfaces a spec file lists (genus, punctures, standard or "
+        "random decorations, or surface files; see hyperfan.secondary.census), in parallel, and print one Markdown "
+        "table row per surface: maximal cones, rays, f-vector, facets needing several flips, facets with "
+        "non-commuting flips, triangulations met with lower-dimensional or empty cones, polytopality certificate.",
+    )
+    census.add_argument("spec", help="census spec file (JSON)")
+    census.add_argument("-j", "--jobs", type=int, help="worker processes (default: the spec's \"jobs\", else 1)")
+    census.add_argument("-o", "--output", help="also write the rows as JSON to this file")
+    census.add_argument("--markdown", help="also write the table to this Markdown file")
+    census.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    spec = read_spec(args.spec)
+
+    def progress(done: int, total: int) -> None:
+        if sys.stderr.isatty():
+            print(f"\r  {done}/{total} surfaces", end="", file=sys.stderr, flush=True)
+
+    rows = run_census(spec, jobs=args.jobs, progress=progress)
+    if sys.stderr.isatty():
+        print("\r" + " " * 30 + "\r", end="", file=sys.stderr, flush=True)
+    table = format_table(rows)
+    print(table, end="")
+    if args.output:
+        with open(args.output, "w") as handle:
+            json.dump({"format": "hyperfan-census/1", "rows": [asdict(r) for r in rows]}, handle, indent=1)
+            handle.write("\n")
+    if args.markdown:
+        with open(args.markdown, "w") as handle:
+            handle.write(table)
+    return 0

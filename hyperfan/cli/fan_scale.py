@@ -1,0 +1,165 @@
+"""The scale options of ``hyperfan fan``: reverse search in parallel or on Dask, checkpoints,
+streamed output, symmetry (issue 8).  :mod:`.fan_command` registers them and hands over to
+:func:`run_scale` when one of them is used; without them ``hyperfan fan`` is unchanged."""
+
+from __future__ import annotations
+
+import argparse
+import shlex
+import sys
+
+from ..errors import InputError
+from ..secondary.fan_file import write_fan
+
+__all__ = ["add_scale_arguments", "uses_scale", "run_scale"]
+
+
+def add_scale_arguments(parser: argparse.ArgumentParser) -> None:
+    scale = parser.add_argument_group(
+        "scale",
+        "Reverse search (no shared visited set) in parallel, on Dask, with checkpoints; symmetry. "
+        "Any of --reverse-search, --jobs > 1, --dask, --checkpoint or --resume selects reverse search; "
+        "the fan is the same as the plain traversal's.  An OUTPUT ending in .jsonl is written as a "
+        "streamed fan file (hyperfan-fan-stream/1, one maximal cone per line).",
+    )
+    scale.add_argument("--reverse-search", action="store_true", help="use reverse search even serially")
+    scale.add_argument("-j", "--jobs", type=int, default=1, metavar="N", help="worker processes (default 1)")
+    scale.add_argument(
+        "--dask",
+        nargs="?",
+        const="local",
+        metavar="ADDRESS",
+        help="run on dask.distributed: an embedded local cluster with --jobs workers, or the scheduler at ADDRESS "
+        "(e.g. tcp://host:8786, whose workers have hyperfan installed); needs the extra hyperfan[scale]",
+    )
+    scale.add_argument(
+        "--checkpoint",
+        metavar="PATH",
+        help="keep a checkpoint at PATH; the cones stream to PATH.cones.jsonl while the run goes on "
+        "(or straight to OUTPUT if it ends in .jsonl, without ever holding the whole fan in memory)",
+    )
+    scale.add_argument(
+        "--checkpoint-interval", type=float, default=60.0, metavar="SECONDS", help="seconds between checkpoints (default 60)"
+    )
+    scale.add_argument("--resume", action="store_true", help="continue the run kept at --checkpoint PATH")
+    scale.add_argument(
+        "--symmetry",
+        action="store_true",
+        help="find the isometries of the surface (on its Epstein-Penner decomposition at equal horocycle lengths, "
+        "orientation-reversing ones included) and cross facets of one maximal cone per orbit only",
+    )
+    scale.add_argument(
+        "--orbits",
+        action="store_true",
+        help="with --symmetry: write orbit representatives and the group's generators (hyperfan-fan-orbits/1) "
+        "instead of the full fan",
+    )
+
+
+def uses_scale(args: argparse.Namespace) -> bool:
+    return bool(
+        args.reverse_search or args.jobs != 1 or args.dask is not None or args.checkpoint or args.resume
+        or args.symmetry or args.orbits
+    )
+
+
+def _print(key: str, value: object) -> None:
+    print(f"{key + ':':32} {value}")
+
+
+def run_scale(surface, args: argparse.Namespace, progress) -> int:
+    if args.orbits and not args.symmetry:
+        raise InputError("--orbits needs --symmetry")
+    if args.resume and not args.checkpoint:
+        raise InputError("--resume needs --checkpoint PATH")
+    if args.jobs < 1:
+        raise InputError(f"--jobs must be at least 1, got {args.jobs}")
+    reverse = args.reverse_search or args.jobs > 1 or args.dask is not None or args.checkpoint or args.resume
+    if args.symmetry and reverse:
+        raise InputError("--symmetry runs its own orbit traversal, serially; leave out --jobs, --dask, --checkpoint, --resume")
+    if args.check:
+        raise InputError("--check is a self-test of the plain traversal; leave out the scale options")
+    command = "hyperfan fan " + " ".join(shlex.quote(a) for a in sys.argv[2:]) if len(sys.argv) > 2 else None
+    streamed = bool(args.output) and args.output.endswith(".jsonl")
+    if args.symmetry:
+        return _run_symmetric(surface, args, command, streamed, progress)
+    return _run_reverse_search(surface, args, command, streamed, progress)
+
+
+def _write(fan, output: str | None, command: str | None, streamed: bool, root_point=()) -> None:
+    if not output:
+        return
+    if streamed:
+        from ..secondary.fan_stream import write_stream
+        from ..secondary.reverse_search import records_of_fan
+
+        write_stream(output, fan.surface, tuple(root_point), records_of_fan(fan))
+    else:
+        write_fan(fan, output, command=command)
+    _print("written", output)
+
+
+def _run_reverse_search(surface, args: argparse.Namespace, command: str | None, streamed: bool, progress) -> int:
+    from ..secondary.fan_stream import stream_summary
+    from ..secondary.parallel import peak_memory_mib, run_reverse_search
+
+    stream = args.output if (streamed and args.checkpoint) else None
+    try:
+        run = run_reverse_search(
+            None if args.resume else surface,
+            jobs=args.jobs,
+            dask=args.dask,
+            checkpoint=args.checkpoint,
+            stream=stream,
+            resume=args.resume,
+            interval=args.checkpoint_interval,
+            assemble=not stream,
+            progress=progress,
+        )
+    finally:
+        progress.close()
+    if run.fan is not None:
+        for key, value in run.fan.summary().items():
+            _print(key, value)
+    else:
+        summary = stream_summary(run.stream)
+        _print("punctures", run.surface.num_punctures)
+        _print("genus", run.surface.genus)
+        _print("edges", run.surface.num_edges)
+        _print("maximal cones", summary["maximal cones"])
+        _print("rays", summary["rays"])
+        _print("f-vector", " ".join(map(str, summary["f_vector"])))
+        _print("time", f"{run.seconds:.2f} s")
+    _print("arithmetic", run.surface.backend.name)
+    where = {"serial": "in this process", "processes": f"{run.workers} processes"}.get(run.kind, f"dask, {run.workers} workers")
+    _print("traversal", f"reverse search, {where}, {run.tasks} tasks" + (", resumed" if run.resumed else ""))
+    if run.records:
+        _print("facets crossed", sum(1 for r in run.records for f in r.facets if f[4] is not None))
+    memory = peak_memory_mib()
+    workers = f" (largest worker {memory['largest child']} MiB)" if run.kind != "serial" else ""
+    _print("peak memory", f"{memory['main']} MiB{workers}")
+    if run.fan is not None:
+        _write(run.fan, args.output, command, streamed, run.root_point)
+    elif args.output:
+        _print("written", args.output)
+    if args.checkpoint:
+        _print("checkpoint", args.checkpoint)
+    return 0
+
+
+def _run_symmetric(surface, args: argparse.Namespace, command: str | None, streamed: bool, progress) -> int:
+    from ..secondary.symmetry import symmetric_fan, write_orbits
+
+    try:
+        result = symmetric_fan(surface, progress=progress)
+    finally:
+        progress.close()
+    for key, value in result.summary().items():
+        _print(key, value)
+    if args.output:
+        if args.orbits:
+            write_orbits(result, args.output, command=command)
+            _print("written", args.output)
+        else:
+            _write(result.fan, args.output, command, streamed)
+    return 0

@@ -1,0 +1,121 @@
+"""``hyperfan plot`` (pictures of a fan file) and ``hyperfan draw`` (pictures of a surface).
+
+Both need the optional plotting libraries (``pip install 'hyperfan[plot]'``); without them
+they exit with status 2 and say so.  The pictures themselves are :mod:`hyperfan.plot`.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from ..errors import InputError
+
+STATIC_SUFFIXES = (".png", ".svg", ".pdf")
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    plot = subparsers.add_parser(
+        "plot",
+        help="draw a fan file: the section by the simplex (3 or 4 punctures) or the dual graph",
+        description="Draw a fan file (hyperfan-fan/1, from 'hyperfan fan SURFACE -o FAN.json'). "
+        "Three punctures: the section by the simplex w0+w1+w2=1, cones as lettered polygons, every interior "
+        "facet marked with the number of flips it needs (red: more than one). Four punctures: -o X.html writes "
+        "an interactive 3D view of the section by the 3-simplex (one self-contained file); -o X.png|svg|pdf "
+        "its orthogonal projection onto the face opposite puncture --face (thesis, figures 17-18). Five or "
+        "more: the dual graph of the maximal cones. Needs: pip install 'hyperfan[plot]'.",
+    )
+    plot.add_argument("fan", help="fan file (hyperfan-fan/1)")
+    plot.add_argument("-o", "--output", required=True, help="picture file: .png, .svg, .pdf, or .html (3D, four punctures)")
+    plot.add_argument("--flips", choices=("all", "several", "none"), default="all",
+                      help="which facets get their number of flips written (default: all)")
+    plot.add_argument("--no-labels", action="store_true", help="do not letter the cones")
+    plot.add_argument("--triangulations", action="store_true", help="add the key: each cone's triangulation")
+    plot.add_argument("--face", default="3", help="four punctures: project onto the face opposite this puncture, "
+                      "or 'all' for the four projections (default: 3)")
+    plot.add_argument("--shrink", type=float, default=0.8, help="3D view: shrink each cone towards its centre (default 0.8)")
+    plot.add_argument("--title", help="title of the picture (default: numbers of cones, f-vector, lengths)")
+    plot.set_defaults(func=run_plot)
+
+    draw = subparsers.add_parser(
+        "draw",
+        help="draw a triangulated surface: glued triangles, and the ideal triangulation in the Poincaré disk",
+        description="Draw the surface as a polygon of triangles whose sides are glued in pairs (labels and arrows "
+        "show the gluing; thesis, figures 5, 7, 9, 11) and its decorated ideal triangulation developed into the "
+        "Poincaré disk from the Penner lengths, with horocycles (figures 2, 3). "
+        "Needs: pip install 'hyperfan[plot]'.",
+    )
+    draw.add_argument("surface", help="surface file (hyperfan, half-edge or polymake JSON)")
+    draw.add_argument("-o", "--output", required=True, help="picture file: .png, .svg or .pdf")
+    draw.add_argument("--panels", choices=("both", "surface", "disk"), default="both", help="which pictures (default: both)")
+    draw.add_argument("--centre", type=int, help="puncture drawn inside the polygon (it must have at most one corner per triangle)")
+    draw.add_argument("--highlight", type=int, nargs="*", default=[], metavar="EDGE", help="edges to draw dashed")
+    draw.add_argument("--title", help="title of the picture")
+    draw.set_defaults(func=run_draw)
+
+
+def _suffix(path: str, allowed: tuple[str, ...]) -> str:
+    suffix = Path(path).suffix.lower()
+    if suffix not in allowed:
+        raise InputError(f"cannot write {path!r}: the picture file must end in {', '.join(allowed)}")
+    return suffix
+
+
+def run_plot(args: argparse.Namespace) -> int:
+    from ..plot.fan_geometry import FanData
+
+    suffix = _suffix(args.output, STATIC_SUFFIXES + (".html",))
+    data = FanData.read(args.fan)
+    face: int | str = args.face
+    if face != "all":
+        try:
+            face = int(face)
+        except ValueError:
+            raise InputError(f"--face must be a puncture number or 'all', not {args.face!r}") from None
+    if data.ambient_dim == 4 and face != "all" and not 0 <= face < 4:  # type: ignore[operator]
+        raise InputError(f"--face must be one of the punctures 0..3 or 'all', not {face}")
+    if suffix == ".html":
+        if data.ambient_dim != 4:
+            raise InputError(
+                f"the interactive 3D view (.html) is for fans of surfaces with four punctures; this fan has "
+                f"{data.ambient_dim}: write a .png, .svg or .pdf"
+            )
+        if not 0 < args.shrink <= 1:
+            raise InputError(f"--shrink must be in (0, 1], not {args.shrink}")
+        from ..plot.fan3d import write_fan_html
+
+        write_fan_html(data, args.output, shrink=args.shrink, title=args.title)
+        print(f"3D view of {len(data.cones)} maximal cones written: {args.output} (self-contained HTML)")
+        return 0
+    from ..plot.fan_pictures import plot_fan
+
+    picture = plot_fan(data, args.output, flips=args.flips, labels=not args.no_labels,
+                       triangulations=args.triangulations, face=face, title=args.title)
+    marks = sum(1 for m in picture.facet_marks if m != "1")
+    print(f"{picture.kind} of {len(data.cones)} maximal cones written: {args.output} "
+          f"({picture.segments} segments, {len(picture.facet_marks)} facet marks, {marks} not 1)")
+    return 0
+
+
+def run_draw(args: argparse.Namespace) -> int:
+    from ..plot.surface_pictures import draw_surface
+    from ..surface.formats import read_surface
+
+    _suffix(args.output, STATIC_SUFFIXES)
+    surface = read_surface(args.surface)
+    panels = ("surface", "disk") if args.panels == "both" else (args.panels,)
+    for e in args.highlight:
+        if not 0 <= e < surface.num_edges:
+            raise InputError(f"--highlight {e}: there is no edge {e} (edges are 0..{surface.num_edges - 1})")
+    if args.centre is not None and not 0 <= args.centre < surface.num_punctures:
+        raise InputError(f"--centre {args.centre}: punctures are 0..{surface.num_punctures - 1}")
+    try:
+        picture = draw_surface(surface, args.output, panels=panels, highlight=args.highlight, centre=args.centre,
+                               title=args.title)
+    except ValueError as error:
+        if isinstance(error, InputError):
+            raise
+        raise InputError(str(error)) from None
+    print(f"surface drawn: {args.output} ({picture.triangles or picture.ideal_triangles} triangles, "
+          f"{picture.glued_pairs} glued pairs of sides, {len(picture.horocycles)} horocycles)")
+    return 0

@@ -1,0 +1,76 @@
+"""``hyperfan verify`` and ``hyperfan polytopal``: any fan file (hyperfan, polymake, gfan)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from ..errors import FormatError
+from ..polyhedra.fan_formats import read_fan
+from ..polyhedra.polytopal import check_certificate, polytopality
+from ..polyhedra.verify import verify
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    check = subparsers.add_parser(
+        "verify",
+        help="check exactly that a fan file is a fan with the claimed support",
+        description="Check exactly that the cones of FAN meet in common faces and cover the support: "
+        "the file's own (hyperfan files say it; polymake's COMPLETE counts) unless --support is given. "
+        "Exit 0 valid, 1 not a fan or wrong support (the report names every violation with a witness point), "
+        "2 unreadable input.",
+    )
+    check.add_argument("fan", help="fan file: hyperfan JSON, polymake JSON (PolyhedralFan) or gfan text")
+    check.add_argument("--support", choices=["complete", "orthant", "none"], help="the support to check against ('none': only the fan axioms)")
+    check.add_argument("--json", action="store_true", help="print the report as JSON")
+    check.set_defaults(func=run_verify)
+
+    poly = subparsers.add_parser(
+        "polytopal",
+        help="decide exactly whether a fan is the normal fan of a polyhedron, with a certificate",
+        description="Decide whether FAN is the inner normal fan of a polyhedron (complete fans, orthant fans, "
+        "any fan with convex support). Exit 0 polytopal, 1 not polytopal or non-convex support, 2 unreadable input. "
+        "The certificate format is documented in docs/polyhedra.md.",
+    )
+    poly.add_argument("fan", help="fan file: hyperfan JSON, polymake JSON (PolyhedralFan) or gfan text")
+    poly.add_argument("--certificate", metavar="FILE", help="write the certificate (heights and polyhedron, or a Farkas certificate) to FILE")
+    poly.add_argument("--check", metavar="CERTIFICATE", help="instead of deciding, check an existing certificate against FAN (exit 2 if it proves nothing)")
+    poly.set_defaults(func=run_polytopal)
+
+
+def run_verify(args: argparse.Namespace) -> int:
+    fan_file = read_fan(args.fan)
+    support = fan_file.support if args.support is None else args.support
+    report = verify(fan_file.fan, support=None if support == "none" else support)
+    if args.json:
+        print(json.dumps(report.to_data(), indent=1))
+    else:
+        print(report)
+    return 0 if report.is_valid else 1
+
+
+def run_polytopal(args: argparse.Namespace) -> int:
+    fan = read_fan(args.fan).fan
+    if args.check:
+        try:
+            data = json.loads(Path(args.check).read_text())
+        except OSError as error:
+            raise FormatError(f"cannot read {args.check}: {error.strerror}") from None
+        except json.JSONDecodeError as error:
+            raise FormatError(f"{args.check}: malformed JSON at line {error.lineno}: {error.msg}") from None
+        proved = check_certificate(fan, data)
+        print(proved)
+        return 0 if data.get("polytopal") is True else 1
+    result = polytopality(fan)
+    if result.polytopal:
+        print(f"polytopal: the inner normal fan of a polyhedron with {len(fan)} vertices (heights checked exactly)")
+    elif result.reason == "not polytopal":
+        print(f"not polytopal: Farkas certificate on {len(result.wall_multipliers or ())} walls")
+    else:
+        print(f"{result.reason}:")
+        print(result.report)
+    if args.certificate:
+        Path(args.certificate).write_text(json.dumps(result.certificate_data(), separators=(",", ":")) + "\n")
+        print(f"certificate written: {args.certificate}")
+    return 0 if result.polytopal else 1

@@ -1,0 +1,37 @@
+"""Pictures of fans and surfaces; imported by the CLI and by users, never by the core.
+
+Nothing here imports a plotting library at module level: the geometry (:mod:`.fan_geometry`,
+:mod:`.surface_layout`) is plain Python, and the drawing functions import matplotlib or plotly
+when called, raising :class:`~.extras.MissingExtraError` ("pip install 'hyperfan[plot]'") when
+they are missing.
+
+``plot_fan(fan, "fan.png")``
+    the section of the fan by the simplex (3 punctures), projections onto a face (4), the dual
+    graph of the maximal cones (5 or more): :mod:`.fan_pictures`.
+``write_fan_html(fan, "fan.html")``
+    the interactive 3D view for 4 punctures, one self-contained HTML file: :mod:`.fan3d`.
+``draw_surface(surface, "tri.png")``
+    the glued triangles and the Poincaré disk with horocycles: :mod:`.surface_pictures`.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+__all__ = ["plot_fan", "write_fan_html", "fan_3d_figure", "draw_surface"]
+
+
+def __getattr__(name: str) -> Any:
+    if name == "plot_fan":
+        from .fan_pictures import plot_fan
+
+        return plot_fan
+    if name in ("write_fan_html", "fan_3d_figure"):
+        from . import fan3d
+
+        return getattr(fan3d, name)
+    if name == "draw_surface":
+        from .surface_pictures import draw_surface
+
+        return draw_surface
+    raise AttributeError(f"module 'hyperfan.plot' has no attribute {name!r}")

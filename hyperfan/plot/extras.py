@@ -1,0 +1,43 @@
+"""Optional libraries of the pictures: imported on demand, with an install hint when missing.
+
+The core of hyperfan never imports this package; the pictures import matplotlib (extra
+``plot``) or plotly (extra ``plot``, for the interactive 3D view) only inside the functions
+that draw.
+"""
+
+from __future__ import annotations
+
+import importlib
+from types import ModuleType
+
+from ..errors import InputError
+
+__all__ = ["MissingExtraError", "require", "INSTALL_HINT"]
+
+INSTALL_HINT = "pip install 'hyperfan[plot]'"
+
+
+class MissingExtraError(InputError):
+    """An optional library that a picture needs is not installed (the message says how to get it)."""
+
+
+def require(module: str, extra: str = "plot") -> ModuleType:
+    """Import ``module`` or raise :class:`MissingExtraError` naming the extra that installs it."""
+    try:
+        return importlib.import_module(module)
+    except ImportError:
+        top = module.split(".")[0]
+        raise MissingExtraError(
+            f"this picture needs {top}, which is not installed; install it with: pip install 'hyperfan[{extra}]'"
+        ) from None
+
+
+def pyplot() -> ModuleType:
+    """matplotlib's pyplot; on the non-interactive Agg backend (files only, no display needed)
+    unless pyplot was already imported with another backend (a notebook's inline one)."""
+    import sys
+
+    matplotlib = require("matplotlib")
+    if "matplotlib.pyplot" not in sys.modules and "MPLBACKEND" not in __import__("os").environ:
+        matplotlib.use("Agg")
+    return require("matplotlib.pyplot")

@@ -1,0 +1,407 @@
+"""Static pictures of secondary fans (matplotlib; ``pip install 'hyperfan[plot]'``).
+
+Which picture depends on the number ``n`` of punctures (the fan's ambient dimension):
+
+``n = 3``
+    The section by the simplex ``w_0 + w_1 + w_2 = 1``, drawn as the thesis draws it
+    (figures 6, 10, 12, 14-16): an equilateral triangle with puncture 0 on top, 1 bottom left,
+    2 bottom right, cut into one labelled polygon (A, B, ...) per maximal cone.  Every interior
+    facet is marked with the number of flips it needs (edges weakly Delaunay on it); when the
+    two sides disagree each side's number is written on its side; facets needing several flips
+    are drawn thick and red.  ``triangulations=True`` adds the key "A: its triangulation".
+``n = 4``
+    The section is a partition of the 3-simplex into polytopes.  Static pictures are its
+    *orthogonal projection onto a face* (figures 17-18): the regular tetrahedron is projected
+    onto the face opposite puncture ``face`` along the altitude through that puncture, so the
+    puncture lands on the face's centre.  Every edge of every polytope is drawn, darker the
+    closer it is to the viewer (who sits at the projected puncture); the 2-dimensional faces
+    needing several flips are filled red and marked with their number.  ``face="all"`` draws
+    the four projections side by side.  The interactive 3D view is :mod:`.fan3d`.
+``n >= 5``
+    The dual graph of the maximal cones: a node per cone, an edge per interior facet, edges
+    needing several flips red and labelled with the number; nodes with a facet in the
+    orthant's boundary drawn as squares.  Positions come from a spring layout started at the
+    spectral layout (deterministic).
+``n <= 2``
+    The section is a segment (n = 2, cut into intervals) or a point (n = 1).
+
+Every function returns a :class:`FanPicture`: the matplotlib figure and a record of what was
+drawn (polygons, labels, facet marks), which the tests check.
+"""
+
+from __future__ import annotations
+
+import math
+import textwrap
+from dataclasses import dataclass, field
+from fractions import Fraction
+from pathlib import Path
+from typing import Any
+
+from .extras import pyplot
+from .fan_geometry import TRIANGLE, FanData, face_projection, greedy_colouring, to_page
+
+__all__ = ["FanPicture", "plot_fan", "PALETTE", "SEVERAL_FLIPS_COLOUR"]
+
+# Light tints that stay apart in print and in grey; black outlines carry the structure.
+PALETTE = ["#a6cee3", "#fdbf6f", "#b2df8a", "#fb9a99", "#cab2d6", "#ffff99", "#d9d9d9", "#80cdc1", "#f4cae4", "#e6f5c9"]
+SEVERAL_FLIPS_COLOUR = "#b2182b"
+EDGE_COLOUR = "#222222"
+
+
+@dataclass
+class FanPicture:
+    """A drawn fan picture and what is on it."""
+
+    kind: str
+    figure: Any
+    polygons: list[tuple[str, list[tuple[float, ...]]]] = field(default_factory=list)
+    cone_labels: list[str] = field(default_factory=list)
+    facet_marks: list[str] = field(default_factory=list)
+    segments: int = 0
+    key: list[str] = field(default_factory=list)
+    insets: int = 0  # magnified insets of places with tiny cones
+
+    def save(self, path: str | Path, dpi: int = 200) -> None:
+        self.figure.savefig(str(path), dpi=dpi, bbox_inches="tight")
+
+
+def _title(data: FanData) -> str:
+    surface = data.surface or {}
+    text = f"{len(data.cones)} maximal cones"
+    if data.f_vector:
+        text += ", f-vector " + " ".join(map(str, data.f_vector))
+    if surface.get("lengths") is not None:
+        lengths = surface["lengths"]
+        shown = " ".join(lengths) if len(lengths) <= 12 else " ".join(lengths[:12]) + " ..."
+        text += f"\nlengths {shown}"
+    return text
+
+
+def plot_fan(
+    fan: Any,
+    output: str | Path | None = None,
+    *,
+    flips: str = "all",
+    labels: bool = True,
+    triangulations: bool = False,
+    face: int | str = 3,
+    title: str | None = None,
+) -> FanPicture:
+    """Draw the fan (a SurfaceFan, fan-file data or path) as described in the module docstring.
+
+    ``flips``: which interior facets get their number of flips written (``"all"``,
+    ``"several"`` for those needing more than one, ``"none"``).  ``labels``: letter the
+    cones.  ``triangulations``: add the key of the cones' triangulations (n = 3 and the dual
+    graph).  ``face``: the puncture whose opposite face the n = 4 picture projects onto, or
+    ``"all"``.  ``output``: write the picture (png, svg or pdf, by the suffix).
+    """
+    if flips not in ("all", "several", "none"):
+        raise ValueError(f"flips must be 'all', 'several' or 'none', not {flips!r}")
+    data = FanData.coerce(fan)
+    n = data.ambient_dim
+    heading = _title(data) if title is None else title
+    if n == 3:
+        picture = _section_triangle(data, flips, labels, triangulations, heading)
+    elif n == 4:
+        picture = _projections(data, flips, labels, face, heading)
+    elif n >= 5:
+        picture = _dual_graph(data, flips, labels, triangulations, heading)
+    else:
+        picture = _segment(data, labels, heading)
+    if output is not None:
+        picture.save(output)
+    return picture
+
+
+# -- three punctures ------------------------------------------------------------------------
+
+
+def _mark(ax, x: float, y: float, text: str, several: bool, size: float = 7.0) -> None:
+    """A facet's number of flips in a small disc (white, or red when it is more than one)."""
+    colour = SEVERAL_FLIPS_COLOUR if several else EDGE_COLOUR
+    ax.text(
+        x, y, text, ha="center", va="center", fontsize=size, color="white" if several else EDGE_COLOUR,
+        bbox=dict(boxstyle="circle,pad=0.18", fc=colour if several else "white", ec=colour, lw=0.6), zorder=6,
+        clip_on=True,
+    )
+
+
+def _section_triangle(data: FanData, flips: str, labels: bool, triangulations: bool, heading: str,
+                      zoom: bool = True) -> FanPicture:
+    plt = pyplot()
+    polygons = data.section_polygons()
+    key_lines = []
+    if triangulations:
+        for p in polygons:
+            wrapped = textwrap.wrap(data.triangulation_text(p.cone), 110) or ["?"]
+            key_lines.append(f"{p.label}: " + wrapped[0])
+            key_lines.extend("   " + line for line in wrapped[1:])
+    height = 6.2 + 0.14 * len(key_lines)
+    fig = plt.figure(figsize=(6.4, height))
+    ax = fig.add_axes((0.03, 1 - 5.9 / height, 0.94, 5.6 / height))
+    picture = FanPicture("section", fig, key=key_lines)
+    colours = greedy_colouring(len(polygons), [(a, b) for a, b, _ in data.dual_graph()])
+    _draw_section(ax, data, colours, flips, labels, picture, 1.0)
+    picture.segments = len(data.section_edges())
+    for v, (x, y) in enumerate(TRIANGLE):
+        dx, dy = x - 0.5, y - math.sqrt(3) / 6
+        ax.text(x + 0.06 * dx, y + 0.06 * dy, f"$w_{v}$", ha="center", va="center", fontsize=12)
+    ax.set_xlim(-0.08, 1.08)
+    ax.set_ylim(-0.08, math.sqrt(3) / 2 + 0.08)
+    ax.set_aspect("equal")
+    ax.axis("off")
+    ax.set_title(heading, fontsize=9)
+    if zoom and len(polygons) <= 60:
+        _zoom_insets(ax, data, colours, flips, labels, picture)
+    if key_lines:
+        fig.text(0.03, 1 - 6.05 / height, "\n".join(key_lines), va="top", ha="left", family="monospace", fontsize=5.5)
+    return picture
+
+
+def _draw_section(ax, data: FanData, colours: list[int], flips: str, labels: bool, picture: FanPicture | None,
+                  magnification: float) -> None:
+    """The polygons, their letters and the facet marks; ``picture`` records what was drawn
+    (``None`` in a zoomed inset, which repeats a part)."""
+    plt = pyplot()
+    m = magnification
+    for p in data.section_polygons():
+        pts = p.page_points()
+        ax.add_patch(plt.Polygon(pts, closed=True, fc=PALETTE[colours[p.cone] % len(PALETTE)], ec=EDGE_COLOUR, lw=0.7, zorder=1))
+        if picture is not None:
+            picture.polygons.append((p.label, pts))
+        if labels:
+            x, y = p.centroid()
+            size = max(4.5, min(13.0, 40 * m * math.sqrt(float(p.area))))
+            ax.text(x, y, p.label, ha="center", va="center", fontsize=size, weight="bold", zorder=5, clip_on=True)
+            if picture is not None:
+                picture.cone_labels.append(p.label)
+    page = [to_page(q, TRIANGLE) for q in data.section_points()]
+    for rays, counts in data.facet_flip_counts().items():
+        a, b = sorted(rays)
+        several = max(counts) > 1
+        (x0, y0), (x1, y1) = page[a], page[b]
+        if several:
+            ax.plot([x0, x1], [y0, y1], color=SEVERAL_FLIPS_COLOUR, lw=2.2, zorder=3, solid_capstyle="round")
+        if flips == "none" or (flips == "several" and not several):
+            continue
+        mx, my = (x0 + x1) / 2, (y0 + y1) / 2
+        length = math.hypot(x1 - x0, y1 - y0)
+        if len(set(counts)) == 1:
+            _mark(ax, mx, my, str(counts[0]), several, max(3.5, min(7.0, 60 * m * length)))
+            if picture is not None:
+                picture.facet_marks.append(str(counts[0]))
+        else:
+            _marks_on_both_sides(ax, data, rays, (x0, y0), (x1, y1), picture, m)
+
+
+def _marks_on_both_sides(ax, data: FanData, rays, p0, p1, picture: FanPicture | None, magnification: float) -> None:
+    """Two numbers, each on the side of the cone that needs it."""
+    sides = data.interior_facets()[rays]
+    polygons = {p.cone: p for p in data.section_polygons()}
+    mx, my = (p0[0] + p1[0]) / 2, (p0[1] + p1[1]) / 2
+    length = math.hypot(p1[0] - p0[0], p1[1] - p0[1]) or 1.0
+    for cone, facet in sides:
+        cx, cy = polygons[cone].centroid()
+        nx, ny = -(p1[1] - p0[1]) / length, (p1[0] - p0[0]) / length
+        if (cx - mx) * nx + (cy - my) * ny < 0:
+            nx, ny = -nx, -ny
+        count = len(facet["weakly_delaunay"])
+        offset = min(0.028 / magnification, 0.25 * length)
+        _mark(ax, mx + offset * nx, my + offset * ny, str(count), count > 1,
+              size=max(3.5, min(6.0, 50 * magnification * length)))
+        if picture is not None:
+            picture.facet_marks.append(str(count))
+
+
+def _zoom_insets(ax, data: FanData, colours: list[int], flips: str, labels: bool, picture: FanPicture) -> None:
+    """Magnified insets of the places where several cones are too small to read (at most
+    three insets, in the empty corners of the page beside the triangle)."""
+    small = [p for p in data.section_polygons() if p.area < Fraction(1, 150)]
+    clusters: list[list] = []
+    for p in sorted(small, key=lambda q: q.area):
+        c = p.centroid()
+        for cluster in clusters:
+            if math.dist(c, cluster[0].centroid()) < 0.12:
+                cluster.append(p)
+                break
+        else:
+            clusters.append([p])
+    clusters = [c for c in clusters if len(c) >= 2][:3]
+    if not clusters:
+        return
+    slots = [(-0.02, 0.62), (0.74, 0.62), (0.74, 0.30)]  # axes fractions of the insets' lower-left corners
+    for cluster, (sx, sy) in zip(sorted(clusters, key=lambda c: c[0].centroid()[0]), slots):
+        xs = [x for p in cluster for x, _ in p.page_points()]
+        ys = [y for p in cluster for _, y in p.page_points()]
+        cx, cy = (min(xs) + max(xs)) / 2, (min(ys) + max(ys)) / 2
+        half = max(max(xs) - min(xs), max(ys) - min(ys)) / 2 * 1.35 + 1e-3
+        inset = ax.inset_axes((sx, sy, 0.28, 0.28))
+        _draw_section(inset, data, colours, flips, labels, None, 0.3 / half)
+        inset.set_xlim(cx - half, cx + half)
+        inset.set_ylim(cy - half, cy + half)
+        inset.set_aspect("equal")
+        inset.set_xticks([])
+        inset.set_yticks([])
+        inset.set_title(f"x{0.5 / half:.0f}", fontsize=6, pad=2)
+        ax.indicate_inset_zoom(inset, edgecolor="#555555", lw=0.6)
+        picture.insets += 1
+
+
+# -- four punctures: projections onto a face --------------------------------------------------
+
+
+def _projections(data: FanData, flips: str, labels: bool, face: int | str, heading: str) -> FanPicture:
+    plt = pyplot()
+    faces = list(range(4)) if face == "all" else [int(face)]
+    if any(not 0 <= f < 4 for f in faces):
+        raise ValueError(f"face must be a puncture 0..3 or 'all', not {face!r}")
+    rows, columns = (2, 2) if len(faces) == 4 else (1, 1)
+    fig, axes = plt.subplots(rows, columns, figsize=(6.4 * columns, 6.4 * rows), squeeze=False)
+    picture = FanPicture("projection", fig)
+    for ax, vertex in zip(axes.flat, faces):
+        _projection(ax, data, vertex, flips, labels, picture)
+    fig.suptitle(heading, fontsize=9)
+    return picture
+
+
+def _projection(ax, data: FanData, vertex: int, flips: str, labels: bool, picture: FanPicture) -> None:
+    plt = pyplot()
+    points = data.section_points()
+    others = [i for i in range(4) if i != vertex]
+
+    def page(i: int) -> tuple[float, float]:
+        return to_page(face_projection(points[i], vertex), TRIANGLE)  # type: ignore[return-value]
+
+    polytopes = data.section_polytopes()
+    # faces needing several flips, filled
+    counts = data.facet_flip_counts()
+    for rays, sides in counts.items():
+        if max(sides) <= 1:
+            continue
+        polytope = next(p for p in polytopes if rays <= set(p.rays))
+        ordered = next(f for f in polytope.faces if set(f) == rays)
+        pts = [page(i) for i in ordered]
+        ax.add_patch(plt.Polygon(pts, closed=True, fc=SEVERAL_FLIPS_COLOUR, alpha=0.08, ec="none", zorder=1))
+        picture.polygons.append(("facet", pts))
+        if flips != "none":
+            x = sum(p[0] for p in pts) / len(pts)
+            y = sum(p[1] for p in pts) / len(pts)
+            text = str(max(sides)) if len(set(sides)) == 1 else "/".join(map(str, sides))
+            ax.text(x, y, text, fontsize=5, ha="center", va="center", color=SEVERAL_FLIPS_COLOUR, alpha=0.8, zorder=5)
+            picture.facet_marks.append(text)
+    edges = data.section_edges()
+    for a, b in edges:
+        depth = float(points[a][vertex] + points[b][vertex]) / 2  # 0 on the face, 1 at the viewer
+        (x0, y0), (x1, y1) = page(a), page(b)
+        ax.plot([x0, x1], [y0, y1], color=EDGE_COLOUR, lw=0.35 + 0.9 * depth, alpha=0.3 + 0.7 * depth, zorder=2)
+    picture.segments += len(edges)
+    if labels:
+        for poly in polytopes:  # label cones whose vertex sits at the projected puncture's side
+            centre = [sum(points[i][k] for i in poly.rays) / len(poly.rays) for k in range(4)]
+            if float(centre[vertex]) < 0.05:
+                x, y = to_page(face_projection(centre, vertex), TRIANGLE)
+                ax.text(x, y, poly.label, fontsize=6, ha="center", va="center", color="#555555", zorder=4)
+                picture.cone_labels.append(poly.label)
+    for corner, v in zip(TRIANGLE, others):
+        dx, dy = corner[0] - 0.5, corner[1] - math.sqrt(3) / 6
+        ax.text(corner[0] + 0.06 * dx, corner[1] + 0.06 * dy, f"$w_{v}$", ha="center", va="center", fontsize=12)
+    ax.text(0.5, math.sqrt(3) / 6, f"$w_{vertex}$", fontsize=9, ha="center", va="top", color="#777777")
+    ax.set_title(f"orthogonal projection onto the face $w_{vertex} = 0$", fontsize=9)
+    ax.set_xlim(-0.08, 1.08)
+    ax.set_ylim(-0.08, math.sqrt(3) / 2 + 0.08)
+    ax.set_aspect("equal")
+    ax.axis("off")
+
+
+# -- five and more punctures: the dual graph -------------------------------------------------
+
+
+def dual_graph_layout(count: int, edges: list[tuple[int, int, int]], iterations: int = 300) -> list[tuple[float, float]]:
+    """Spring layout (Fruchterman-Reingold) from the spectral layout; deterministic."""
+    np = __import__("numpy")
+    if count == 1:
+        return [(0.0, 0.0)]
+    laplacian = np.zeros((count, count))
+    for a, b, _ in edges:
+        laplacian[a, b] = laplacian[b, a] = -1.0
+    laplacian[np.diag_indices(count)] = -laplacian.sum(axis=1)
+    _, vectors = np.linalg.eigh(laplacian)
+    pos = vectors[:, 1:3].copy() if count > 2 else np.array([[0.0, 0.0], [1.0, 0.0]])
+    pos += 1e-3 * np.arange(count)[:, None] / count
+    pos /= max(np.abs(pos).max(), 1e-9)
+    k = 1.0 / math.sqrt(count)
+    temperature = 0.1
+    pairs = np.array([(a, b) for a, b, _ in edges], dtype=int).reshape(-1, 2)
+    for _ in range(iterations):
+        delta = pos[:, None, :] - pos[None, :, :]
+        dist = np.maximum(np.linalg.norm(delta, axis=2), 1e-6)
+        force = (delta / dist[..., None] * (k * k / dist)[..., None]).sum(axis=1)
+        if len(pairs):
+            d = pos[pairs[:, 0]] - pos[pairs[:, 1]]
+            length = np.maximum(np.linalg.norm(d, axis=1), 1e-6)
+            pull = d * (length / k)[:, None]
+            np.add.at(force, pairs[:, 0], -pull)
+            np.add.at(force, pairs[:, 1], pull)
+        size = np.maximum(np.linalg.norm(force, axis=1), 1e-9)
+        pos += force / size[:, None] * np.minimum(size, temperature)[:, None]
+        temperature *= 0.985
+    pos -= pos.mean(axis=0)
+    pos /= max(np.abs(pos).max(), 1e-9)
+    return [tuple(map(float, p)) for p in pos]
+
+
+def _dual_graph(data: FanData, flips: str, labels: bool, triangulations: bool, heading: str) -> FanPicture:
+    plt = pyplot()
+    edges = data.dual_graph()
+    pos = dual_graph_layout(len(data.cones), edges)
+    fig, ax = plt.subplots(figsize=(7.5, 7.5))
+    picture = FanPicture("dual graph", fig)
+    for a, b, count in edges:
+        several = count > 1
+        (x0, y0), (x1, y1) = pos[a], pos[b]
+        ax.plot([x0, x1], [y0, y1], color=SEVERAL_FLIPS_COLOUR if several else "#888888", lw=1.6 if several else 0.6, zorder=1)
+        if flips == "all" or (flips == "several" and several):
+            ax.text((x0 + x1) / 2, (y0 + y1) / 2, str(count), fontsize=5, ha="center", va="center",
+                    color=SEVERAL_FLIPS_COLOUR if several else "#444444", zorder=3)
+            picture.facet_marks.append(str(count))
+    picture.segments = len(edges)
+    boundary = [any(f.get("neighbour") is None for f in c.facets) for c in data.cones]
+    colours = greedy_colouring(len(data.cones), edges)
+    size = max(2.0, min(9.0, 200 / math.sqrt(len(data.cones) + 1) / 3))
+    for index, (x, y) in enumerate(pos):
+        ax.plot([x], [y], marker="s" if boundary[index] else "o", ms=size * 1.6, mfc=PALETTE[colours[index] % len(PALETTE)],
+                mec=EDGE_COLOUR, mew=0.5, zorder=2)
+        if labels:
+            ax.text(x, y, data.labels[index], fontsize=max(3.0, size * 0.6), ha="center", va="center", zorder=4)
+            picture.cone_labels.append(data.labels[index])
+    ax.set_aspect("equal")
+    ax.axis("off")
+    ax.set_title(heading + f"\ndual graph of the maximal cones ({data.ambient_dim} punctures): "
+                 "squares touch the orthant's boundary", fontsize=8)
+    if triangulations:
+        picture.key = [f"{data.labels[i]}: {data.triangulation_text(i)}" for i in range(len(data.cones))]
+    return picture
+
+
+# -- one or two punctures --------------------------------------------------------------------
+
+
+def _segment(data: FanData, labels: bool, heading: str) -> FanPicture:
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(6.4, 1.6))
+    picture = FanPicture("segment", fig)
+    points = data.section_points()
+    for index, cone in enumerate(data.cones):
+        xs = sorted(float(points[i][-1]) for i in cone.rays)
+        lo, hi = xs[0], xs[-1]
+        ax.add_patch(plt.Rectangle((lo, -0.1), max(hi - lo, 0.004), 0.2, fc=PALETTE[index % len(PALETTE)], ec=EDGE_COLOUR, lw=0.7))
+        picture.polygons.append((data.labels[index], [(lo, 0.0), (hi, 0.0)]))
+        if labels:
+            ax.text((lo + hi) / 2, 0, data.labels[index], ha="center", va="center", fontsize=9, weight="bold")
+            picture.cone_labels.append(data.labels[index])
+    ax.set_xlim(-0.05, 1.05)
+    ax.set_ylim(-0.5, 0.5)
+    ax.axis("off")
+    ax.set_title(heading + f"\nsection by the {data.ambient_dim - 1}-simplex", fontsize=8)
+    return picture

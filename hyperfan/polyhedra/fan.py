@@ -1,0 +1,306 @@
+"""Exact polyhedral fans.
+
+A :class:`Fan` is a finite collection of maximal cones (exact :class:`~.cone.Cone` objects)
+with a common lineality space, together with one list of rays: primitive integer vectors,
+projected onto the orthogonal complement of the lineality space.  Every cone is named by the
+set of indices of its rays (Sage's convention), so faces of different maximal cones with the
+same rays are the same cone of the fan.  Building a fan does not check the fan axioms; that
+is :func:`hyperfan.polyhedra.verify.verify` (also :meth:`Fan.verify`).
+
+The fan of the projective plane, three cones around the origin:
+
+>>> fan = Fan([(1, 0), (0, 1), (-1, -1)], [[0, 1], [1, 2], [2, 0]])
+>>> fan.f_vector, fan.is_pure, fan.is_simplicial, fan.is_complete
+((3, 3), True, True, True)
+>>> fan.verify(support="complete").is_valid
+True
+>>> [sorted(c) for c in fan.cones(1)]
+[[0], [1], [2]]
+
+Refinement: the fan with the positive diagonal ray added refines it.
+
+>>> finer = Fan([(1, 0), (0, 1), (-1, -1), (1, 1)], [[0, 3], [3, 1], [1, 2], [2, 0]])
+>>> finer.refines(fan), fan.refines(finer)
+(True, False)
+>>> fan.common_refinement(finer) == finer
+True
+"""
+
+from __future__ import annotations
+
+from functools import cached_property
+from typing import TYPE_CHECKING, Any, Iterable, Sequence
+
+from ..errors import InputError
+from ..numbers import primitive_integer_vector
+from ..numbers.linalg import canonical_basis, project_orthogonally
+from .cone import Cone
+from .face_lattice import FaceLattice, build_face_lattice, cone_faces
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .verify import Report
+
+IntVector = tuple[int, ...]
+
+__all__ = ["Fan"]
+
+
+class Fan:
+    """A fan given by rays and, for each maximal cone, the indices of its rays.
+
+    ``rays`` are exact vectors (integers or rationals); ``cones`` index lists into them;
+    ``lineality`` generators of the common lineality space.  The ray order is kept, so the
+    indices in reports are the caller's; repeated rays are allowed in a cone's list (only its
+    extreme rays are kept in :attr:`cone_rays`).
+    """
+
+    def __init__(
+        self,
+        rays: Sequence[Sequence[Any]],
+        cones: Iterable[Iterable[int]],
+        lineality: Sequence[Sequence[Any]] = (),
+        ambient_dim: int | None = None,
+    ):
+        vectors = [primitive_integer_vector(r) for r in rays]
+        lin = [primitive_integer_vector(v) for v in lineality]
+        dims = {len(v) for v in [*vectors, *lin]}
+        if ambient_dim is not None:
+            dims.add(ambient_dim)
+        if len(dims) != 1:
+            raise InputError(
+                "the rays and lineality generators of a fan must all have the same number of coordinates"
+                if len(dims) > 1 else "a fan without rays needs its ambient dimension"
+            )
+        self.ambient_dim: int = dims.pop()
+        self.lineality: tuple[IntVector, ...] = canonical_basis(lin, self.ambient_dim)
+        projected = project_orthogonally(vectors, self.lineality)
+        for i, r in enumerate(projected):
+            if not any(r):
+                raise InputError(f"ray {i} {list(vectors[i])} is zero modulo the lineality space")
+        self.rays: tuple[IntVector, ...] = tuple(projected)
+        index: dict[IntVector, int] = {}
+        for i, r in enumerate(self.rays):
+            index.setdefault(r, i)
+        cone_list: list[Cone] = []
+        cone_rays: list[frozenset[int]] = []
+        for k, indices in enumerate(cones):
+            indices = list(indices)
+            for i in indices:
+                if not isinstance(i, int) or isinstance(i, bool) or not 0 <= i < len(self.rays):
+                    raise InputError(f"cone {k} refers to ray {i!r}, but there are {len(self.rays)} rays")
+            cone = Cone.from_rays([self.rays[i] for i in indices], self.lineality, ambient_dim=self.ambient_dim)
+            cone_list.append(cone)
+            if cone.lineality == self.lineality:
+                cone_rays.append(frozenset(index[r] for r in cone.rays))
+            else:  # rays r and -r: a bigger lineality space, which verify reports
+                cone_rays.append(frozenset(index[self.rays[i]] for i in indices))
+        self.maximal_cones: tuple[Cone, ...] = tuple(cone_list)
+        self.cone_rays: tuple[frozenset[int], ...] = tuple(cone_rays)
+        self._ray_index = index
+
+    @classmethod
+    def from_cones(cls, cones: Iterable[Cone]) -> "Fan":
+        """The fan with these maximal cones (their rays are collected and sorted)."""
+        cones = list(cones)
+        if not cones:
+            raise InputError("a fan needs at least one cone (the origin is Cone.from_rays([], ambient_dim=n))")
+        rays = sorted({r for c in cones for r in c.rays})
+        index = {r: i for i, r in enumerate(rays)}
+        return cls(rays, [[index[r] for r in c.rays] for c in cones], cones[0].lineality, cones[0].ambient_dim)
+
+    # -- basic invariants -----------------------------------------------------------------
+
+    def __len__(self) -> int:
+        return len(self.maximal_cones)
+
+    @property
+    def lineality_dim(self) -> int:
+        return len(self.lineality)
+
+    @cached_property
+    def dim(self) -> int:
+        """The largest dimension of a cone (the lineality dimension for a fan without cones)."""
+        return max((c.dim for c in self.maximal_cones), default=self.lineality_dim)
+
+    @property
+    def is_pure(self) -> bool:
+        return all(c.dim == self.dim for c in self.maximal_cones)
+
+    @property
+    def is_simplicial(self) -> bool:
+        """Whether every cone's rays are linearly independent modulo the lineality space."""
+        return all(len(c.rays) + self.lineality_dim == c.dim for c in self.maximal_cones)
+
+    def ray_index(self, vector: Sequence[Any]) -> int:
+        """The index of a ray (any positive multiple, any representative modulo the lineality)."""
+        projected = project_orthogonally([primitive_integer_vector(vector)], self.lineality)[0]
+        try:
+            return self._ray_index[projected]
+        except KeyError:
+            raise InputError(f"{list(vector)} is not a ray of this fan") from None
+
+    def cone(self, ray_indices: Iterable[int]) -> Cone:
+        """The cone generated by these rays (and the lineality space)."""
+        return Cone.from_rays([self.rays[i] for i in ray_indices], self.lineality, ambient_dim=self.ambient_dim)
+
+    # -- faces ----------------------------------------------------------------------------
+
+    @cached_property
+    def face_lattice(self) -> FaceLattice:
+        """Every cone of the fan (faces of the maximal cones, the minimal one as the empty set),
+        by its ray indices, with dimensions and covering relations, built from each maximal
+        cone's lattice.  Meaningful for a valid fan."""
+        dims: dict[frozenset[int], int] = {}
+        covers: dict[frozenset[int], set[frozenset[int]]] = {}
+        for cone in self.maximal_cones:
+            local = [self._ray_index.get(r, -1) for r in cone.rays]
+            incidences = [frozenset(local[i] for i in f) for f in cone.facet_incidences]
+            cone_dims, cone_covers = cone_faces(frozenset(local), cone.dim, incidences, cone.lineality_dim)
+            dims.update(cone_dims)
+            for face, below in cone_covers.items():
+                covers.setdefault(face, set()).update(below)
+        return build_face_lattice(dims, covers)
+
+    def cones(self, dim: int | None = None) -> tuple[frozenset[int], ...]:
+        """The cones of dimension ``dim`` (all cones without it) as ray index sets."""
+        lattice = self.face_lattice
+        return lattice.faces if dim is None else lattice.faces_of_dim(dim)
+
+    @property
+    def cones_by_dimension(self) -> dict[int, tuple[frozenset[int], ...]]:
+        lattice = self.face_lattice
+        return {d: lattice.faces_of_dim(d) for d in sorted(set(lattice.dims))}
+
+    @property
+    def f_vector(self) -> tuple[int, ...]:
+        """Numbers of cones of dimensions ``lineality_dim + 1 .. dim`` (polymake's ``F_VECTOR``:
+        without the minimal cone)."""
+        return self.face_lattice.f_vector[1:]
+
+    def facet_map(self) -> dict[frozenset[int], list[tuple[int, IntVector]]]:
+        """For each facet of a maximal cone (as ray indices) the maximal cones having it, each
+        with its inner normal there."""
+        facets: dict[frozenset[int], list[tuple[int, IntVector]]] = {}
+        for k, cone in enumerate(self.maximal_cones):
+            local = [self._ray_index.get(r) for r in cone.rays]
+            for normal, incident in zip(cone.facets, cone.facet_incidences):
+                key = frozenset(local[i] for i in incident)
+                facets.setdefault(key, []).append((k, normal))
+        return facets
+
+    @property
+    def is_complete(self) -> bool:
+        """For a valid fan: whether its support is all of R^n (pure, full-dimensional, every facet
+        in two maximal cones).  ``verify(fan, support="complete")`` proves it."""
+        if not self.maximal_cones or not self.is_pure or self.dim != self.ambient_dim:
+            return False
+        return all(len(cones) == 2 for cones in self.facet_map().values())
+
+    def boundary_facets(self) -> list[frozenset[int]]:
+        """Facets of maximal cones that lie in only one maximal cone (the support's boundary,
+        for a valid pure fan)."""
+        return sorted((f for f, cones in self.facet_map().items() if len(cones) == 1), key=sorted)
+
+    def convex_hull(self) -> Cone:
+        """The smallest convex cone containing the support (all rays plus the lineality)."""
+        return Cone.from_rays(self.rays, self.lineality, ambient_dim=self.ambient_dim)
+
+    # -- checks ---------------------------------------------------------------------------
+
+    def verify(self, support: Any = None) -> "Report":
+        """Check the fan axioms and the support exactly; see :func:`.verify.verify`."""
+        from .verify import verify
+
+        return verify(self, support=support)
+
+    def refines(self, other: "Fan") -> bool:
+        """Whether every cone of this fan lies in a cone of ``other`` and both have the same
+        support (both assumed valid fans).
+
+        Cost: one containment test per (ray, maximal cone of ``other``), then one verification
+        per maximal cone of ``other`` of the cones inside it.
+        """
+        if other.ambient_dim != self.ambient_dim:
+            return False
+        host = self._hosts(other)
+        if host is None:
+            return False
+        inside: dict[int, list[int]] = {}
+        for k, h in enumerate(host):
+            inside.setdefault(h, []).append(k)
+        from .verify import verify
+
+        for h, big in enumerate(other.maximal_cones):
+            pieces = [self.maximal_cones[k] for k in inside.get(h, [])]
+            if not pieces or not verify(Fan.from_cones(pieces), support=big).is_valid:
+                return False
+        return True
+
+    def _hosts(self, other: "Fan") -> list[int] | None:
+        """For each maximal cone of this fan one maximal cone of ``other`` containing it."""
+        containing = [frozenset(k for k, c in enumerate(other.maximal_cones) if c.contains(r)) for r in self.rays]
+        lineality_ok = all(c.contains(v) and c.contains(tuple(-x for x in v)) for v in self.lineality for c in other.maximal_cones)
+        if not lineality_ok:
+            return None
+        hosts = []
+        for rays in self.cone_rays:
+            common = frozenset(range(len(other.maximal_cones)))
+            for i in rays:
+                common &= containing[i]
+            if not common:
+                return None
+            hosts.append(min(common))
+        return hosts
+
+    def common_refinement(self, other: "Fan") -> "Fan":
+        """The fan of all intersections of a cone of this fan with one of ``other`` (maximal ones).
+
+        For two valid fans with the same support this is their coarsest common refinement.
+        Cost: a cheap separation test per pair of maximal cones, an exact intersection for
+        the pairs that survive it.
+        """
+        if other.ambient_dim != self.ambient_dim:
+            raise InputError("the two fans live in spaces of different dimensions")
+        pieces: dict[Cone, None] = {}
+        for a in self.maximal_cones:
+            for b in other.maximal_cones:
+                if not _separated(a, b):
+                    pieces.setdefault(a.intersection(b))
+        found = list(pieces)
+        if self.is_pure and other.is_pure and self.dim == other.dim == self.ambient_dim:
+            maximal = [c for c in found if c.dim == self.ambient_dim]
+        else:
+            maximal = [c for c in found if not any(c != d and d.contains(c) for d in found)]
+        return Fan.from_cones(maximal)
+
+    # -- identity -------------------------------------------------------------------------
+
+    @cached_property
+    def key(self) -> tuple:
+        return (self.ambient_dim, self.lineality, frozenset(c.key for c in self.maximal_cones))
+
+    def __eq__(self, other: object) -> bool:
+        """The same set of maximal cones (as point sets), whatever the order of rays and cones."""
+        return isinstance(other, Fan) and self.key == other.key
+
+    def __hash__(self) -> int:
+        return hash(self.key)
+
+    def __repr__(self) -> str:
+        cones = [sorted(c) for c in self.cone_rays]
+        rays = [list(r) for r in self.rays]
+        if self.lineality:
+            return f"Fan({rays}, {cones}, lineality={[list(v) for v in self.lineality]})"
+        return f"Fan({rays}, {cones})"
+
+
+def _separated(a: Cone, b: Cone) -> bool:
+    """A facet hyperplane of one cone has the other on its far side (closed): then the
+    intersection lies in that hyperplane, so it is not full-dimensional when both cones are."""
+    if a.dim != a.ambient_dim or b.dim != b.ambient_dim:
+        return False
+    for first, second in ((a, b), (b, a)):
+        for normal in first.facets:
+            if all(sum(x * y for x, y in zip(normal, r)) <= 0 for r in second.rays):
+                return True
+    return False

@@ -1,0 +1,436 @@
+"""The fan verifier: exactly, do the cones meet in common faces and cover the claimed support?
+
+``verify(fan, support)`` returns a :class:`Report` listing every violation it finds, each
+named (:data:`KINDS`) with the cones involved and an integer witness point: a point of a bad
+intersection, or a point of a gap.  ``support`` is ``"complete"`` (R^n), ``"orthant"``, a
+:class:`~.cone.Cone`, or ``None`` / ``"none"`` (only the fan axioms).
+
+>>> from hyperfan.polyhedra.fan import Fan
+>>> rays = [(1, 0), (0, 1), (-1, 0), (0, -1), (1, 1)]
+>>> verify(Fan(rays, [[0, 1], [1, 2], [2, 3], [3, 0]]), "complete").is_valid
+True
+>>> report = verify(Fan(rays, [[0, 1], [1, 2], [2, 3]]), "complete")
+>>> [(v.kind, v.cones, v.point) for v in report.violations]
+[('gap', (0,), (1, -1)), ('gap', (2,), (1, -1))]
+>>> report = verify(Fan(rays, [[0, 1], [1, 2], [2, 3], [3, 0], [4, 2]]), "none")
+>>> sorted({v.kind for v in report.violations})
+['overlapping cones']
+
+The method for pure fans: facet matching
+========================================
+
+Let S be a convex cone of dimension d (the support), and C_1, ..., C_m cones of dimension d
+in the span of S with the fan's lineality space.  The verifier checks
+
+(a) every C_i lies in S;
+(b) every facet F of a C_i (as a set: its rays) is a facet of exactly one other C_j, and
+    C_j lies on the other side (its inner normal at F is the opposite one), unless F lies in
+    a facet hyperplane of S, and then it is a facet of no other C_j;
+(c) one point p in the interior of C_1 lies in no other C_j;
+
+and no two C_i are equal.  Cost: the facets of every cone, one dictionary of facets, one
+point test per cone: linear in the number of cones (and in the number of rays for the
+boundary test).
+
+*Theorem.*  (a), (b), (c) hold iff the C_i are the maximal cones of a fan with support S.
+
+*Proof.*  Only if: in a fan with support S the points just beyond the relative interior of
+a facet F of C_i that is not in the boundary of S are covered, by a cone meeting C_i in a
+common face that contains a relative interior point of F, hence in F; so F is a facet of it,
+which lies on the other side, and there is only one such cone (two would share interior
+points).  A facet in one cone only has uncovered points just beyond it, so it lies in the
+boundary of S, i.e. in a proper face of S, i.e. in a facet hyperplane of S.  (c) holds as
+interiors are disjoint.
+
+If: (1) *Every generic point of S is covered exactly once.*  For x generic (in the interior
+of S, in no face of dimension d-2 of any C_i and in no intersection of two different facet
+hyperplanes) let c(x) be the number of C_i containing x.  Along a generic segment c changes
+only where the segment crosses a facet hyperplane, at a point z of the relative interior of
+some facets F, all in one hyperplane.  Each such F is interior (z is in the interior of S),
+so by (b) it is a facet of exactly two cones, one on each side: leaving one side and entering
+the other, c does not change.  So c is constant on the generic points (they are connected,
+S being convex) and c = 1 near p by (c).  Hence the interiors are pairwise disjoint and, the
+cones being closed, they cover S; with (a) the union is S.
+
+(2) *All cones have the same lineality space.*  A generic path from the interior of C_i to
+that of C_j crosses facets F from one cone to the cone across F, which shares F; a cone and
+its facet have the same lineality space.
+
+(3) *Intersections are common faces.*  For x in C_i ∩ C_j let G_i(x) be the smallest face of
+C_i containing x.  If G_i(x) = G_j(x) for all such x, then C_i ∩ C_j is a common face (take x
+in its relative interior: every point of the intersection lies on a segment through x inside
+it, hence in G_i(x)).  The tangent cones at x of the cones containing x satisfy (a)-(c) for
+the support T_x S (facets through x match as before; the generic covering is local), so by
+(2) they have the same lineality space: span G_i(x) = span G_j(x) =: W.  If G_i(x) ≠ G_j(x),
+these two cones of dimension dim W in W, both with x in their relative interior, differ, so
+some y lies in the relative interior of one and the relative boundary of the other; there
+the smallest faces have different spans, contradicting (2) at y.  So the C_i form a fan.  QED
+
+Non-pure input, cones of different spans and non-convex supports (with ``support=None``)
+fall back to checking pairs, pruned by a separating facet hyperplane (which reduces most
+pairs to a comparison of two faces); that costs about m^2/2 cheap tests.  With a support of
+dimension d, a valid fan is pure, so lower-dimensional cones are reported (as not maximal or
+as meeting a d-dimensional cone improperly).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Iterable, Optional, Sequence
+
+from ..errors import InputError
+from ..numbers import dot
+from ..numbers.linalg import IntegerMatrix
+from .cone import Cone
+from .fan import Fan
+
+IntVector = tuple[int, ...]
+
+__all__ = ["Violation", "Report", "verify", "support_cone", "KINDS"]
+
+DUPLICATE = "duplicated cone"
+OVERLAP = "overlapping cones"
+IMPROPER = "improper intersection"
+NOT_MAXIMAL = "not maximal"
+GAP = "gap"
+OUTSIDE = "outside the support"
+LINEALITY = "lineality"
+UNMATCHED = "more unmatched facets"
+KINDS = (DUPLICATE, OVERLAP, IMPROPER, NOT_MAXIMAL, GAP, OUTSIDE, LINEALITY, UNMATCHED)
+DIAGNOSED = 100 # unmatched facets diagnosed in detail (each costs a scan of all cones)
+
+
+@dataclass(frozen=True)
+class Violation:
+    """One failure: its kind, the cones involved (indices of maximal cones) and a witness."""
+
+    kind: str
+    cones: tuple[int, ...]
+    point: Optional[IntVector]
+    message: str
+
+    def to_data(self) -> dict[str, Any]:
+        return {"kind": self.kind, "cones": list(self.cones), "point": None if self.point is None else list(self.point), "message": self.message}
+
+
+@dataclass(frozen=True)
+class Report:
+    """The verdict: valid iff there is no violation."""
+
+    support: str
+    method: str
+    num_cones: int
+    violations: tuple[Violation, ...] = field(default=())
+
+    @property
+    def is_valid(self) -> bool:
+        return not self.violations
+
+    @property
+    def kinds(self) -> set[str]:
+        return {v.kind for v in self.violations}
+
+    def to_data(self) -> dict[str, Any]:
+        return {
+            "valid": self.is_valid,
+            "support": self.support,
+            "method": self.method,
+            "maximal_cones": self.num_cones,
+            "violations": [v.to_data() for v in self.violations],
+        }
+
+    def __str__(self) -> str:
+        head = f"{self.num_cones} maximal cones, support {self.support}, checked by {self.method}: "
+        if self.is_valid:
+            return head + "a valid fan"
+        lines = [head + f"{len(self.violations)} violation(s)"]
+        lines += [f"  {v.kind}: {v.message}" for v in self.violations]
+        return "\n".join(lines)
+
+
+def support_cone(support: Any, ambient_dim: int) -> Optional[Cone]:
+    """The cone a support specification means (``None`` for ``None``/``"none"``)."""
+    if support is None or support == "none":
+        return None
+    if isinstance(support, Cone):
+        if support.ambient_dim != ambient_dim:
+            raise InputError(f"the support lives in R^{support.ambient_dim}, the fan in R^{ambient_dim}")
+        return support
+    if support == "complete":
+        return Cone.from_inequalities([], ambient_dim=ambient_dim)
+    if support == "orthant":
+        return Cone.orthant(ambient_dim)
+    raise InputError(f"unknown support {support!r}: use 'complete', 'orthant', 'none' or a Cone")
+
+
+def _describe(support: Any, cone: Optional[Cone]) -> str:
+    if cone is None:
+        return "none (fan axioms only)"
+    if isinstance(support, str):
+        return support
+    return f"the cone with rays {[list(r) for r in cone.rays]}" + (f" and lineality {[list(v) for v in cone.lineality]}" if cone.lineality else "")
+
+
+def _scaled(point: Sequence[Any]) -> IntVector:
+    from ..numbers import primitive_integer_vector
+
+    return primitive_integer_vector(point) if any(point) else tuple(0 for _ in point)
+
+
+class _Locator:
+    """Which of the given cones contain a point: all their facet normals and equations stacked
+    in one integer matrix, so that a query is one FLINT product."""
+
+    def __init__(self, cones: Sequence[Cone], indices: Sequence[int]):
+        self.rows: list[IntVector] = []
+        self.spans: list[tuple[int, int, int, int]] = []  # (cone, first row, facets, equations)
+        for k in indices:
+            cone = cones[k]
+            start = len(self.rows)
+            self.rows.extend(cone.facets)
+            self.rows.extend(cone.equations)
+            self.spans.append((k, start, len(cone.facets), len(cone.equations)))
+        self.matrix = IntegerMatrix(self.rows, cones[0].ambient_dim if cones else 0)
+
+    def containing(self, point: Sequence[int]) -> list[int]:
+        if not self.rows:
+            return [k for k, *_ in self.spans]
+        values = self.matrix.times(point)
+        found = []
+        for k, start, facets, equations in self.spans:
+            if all(v >= 0 for v in values[start : start + facets]) and not any(values[start + facets : start + facets + equations]):
+                found.append(k)
+        return found
+
+
+class _Checker:
+    def __init__(self, fan: Fan):
+        self.fan = fan
+        self.cones = fan.maximal_cones
+        self.found: list[Violation] = []
+        self._seen: set[tuple[str, tuple[int, ...]]] = set()
+        self.locator: Optional[_Locator] = None
+
+    def add(self, kind: str, cones: Iterable[int], point: Optional[Sequence[int]], message: str) -> None:
+        cones = tuple(cones)
+        if (kind, tuple(sorted(cones))) in self._seen:
+            return
+        self._seen.add((kind, tuple(sorted(cones))))
+        self.found.append(Violation(kind, cones, None if point is None else tuple(point), message))
+
+    def rays_text(self, k: int) -> str:
+        return str(sorted(self.fan.cone_rays[k]))
+
+    # -- a pair of cones ------------------------------------------------------------------
+
+    def pair(self, i: int, j: int) -> bool:
+        """Report what is wrong with cones i and j meeting; True if something was."""
+        a, b = self.cones[i], self.cones[j]
+        meet = a.intersection(b)
+        point = meet.relative_interior_point()
+        face_a, face_b = meet.is_face_of(a), meet.is_face_of(b)
+        if face_a and face_b:
+            return False
+        where = f"at {list(point)}"
+        if meet.dim == a.dim == b.dim and a.equations == b.equations:
+            self.add(OVERLAP, (i, j), point, f"cones {i} {self.rays_text(i)} and {j} {self.rays_text(j)} share interior points, e.g. {list(point)}")
+        elif meet == a or meet == b:
+            small, big = (i, j) if meet == a else (j, i)
+            self.add(IMPROPER, (small, big), point, f"cone {small} {self.rays_text(small)} lies in cone {big} {self.rays_text(big)} but is not a face of it ({where})")
+        else:
+            which = "either" if not (face_a or face_b) else (f"cone {i}" if not face_a else f"cone {j}")
+            self.add(
+                IMPROPER, (i, j), point,
+                f"cones {i} {self.rays_text(i)} and {j} {self.rays_text(j)} meet in a {meet.dim}-dimensional cone "
+                f"through {list(point)} that is not a face of {which}",
+            )
+        return True
+
+    def quick_common_face(self, i: int, j: int) -> bool:
+        """True when a separating facet (or equation) hyperplane shows that i and j meet in a
+        common face without computing the intersection."""
+        a, b = self.cones[i], self.cones[j]
+        for first, second, fi, fj in ((a, b, i, j), (b, a, j, i)):
+            separators = [*first.facets, *first.equations, *(tuple(-x for x in e) for e in first.equations)]
+            for normal in separators:
+                values = [dot(normal, r) for r in second.rays]
+                if any(v > 0 for v in values):
+                    continue
+                face_second = frozenset(k for k, v in enumerate(values) if v == 0)
+                tight_first = frozenset(k for k, r in enumerate(first.rays) if dot(normal, r) == 0)
+                g_second = {second.rays[k] for k in face_second}
+                g_first = {first.rays[k] for k in tight_first}
+                if g_second <= g_first or g_first <= g_second:
+                    small = g_second if g_second <= g_first else g_first
+                    # the intersection is the smaller of the two faces; is it a face of both?
+                    probe = tuple(sum(col) for col in zip(*small)) if small else (0,) * a.ambient_dim
+                    ok = True
+                    for cone in (first, second):
+                        carrier = {cone.rays[k] for k in cone.face_containing(probe)}
+                        ok &= carrier == small
+                    return ok
+                return False
+        return False
+
+    # -- facet matching -------------------------------------------------------------------
+
+    def facet_matching(self, top: list[int], support: Cone, others: list[int]) -> None:
+        facets: dict[frozenset[int], list[tuple[int, IntVector]]] = {}
+        local_maps = {}
+        for k in top:
+            cone = self.cones[k]
+            local = [self.fan._ray_index[r] for r in cone.rays]
+            local_maps[k] = local
+            for normal, incident in zip(cone.facets, cone.facet_incidences):
+                facets.setdefault(frozenset(local[i] for i in incident), []).append((k, normal))
+        boundary_normals = support.facets
+        undiagnosed: list[tuple[int, frozenset[int]]] = []
+        diagnosed = 0
+        for key, entries in facets.items():
+            if len(entries) == 2 and entries[0][1] == tuple(-x for x in entries[1][1]):
+                continue
+            rays = [self.fan.rays[i] for i in key]
+            if len(entries) == 1:
+                if any(all(dot(s, r) == 0 for r in rays) for s in boundary_normals):
+                    continue
+                if diagnosed < DIAGNOSED:
+                    diagnosed += 1
+                    self.unmatched(entries[0][0], entries[0][1], key, rays, support, top)
+                else:
+                    undiagnosed.append((entries[0][0], key))
+                continue
+            by_side: dict[IntVector, list[int]] = {}
+            for k, normal in entries:
+                by_side.setdefault(normal, []).append(k)
+            for side in by_side.values():
+                for other in side[1:]:
+                    self.pair(side[0], other)
+        if undiagnosed:
+            k, key = undiagnosed[0]
+            z = tuple(sum(col) for col in zip(*(self.fan.rays[i] for i in key))) if key else None
+            self.add(
+                UNMATCHED, sorted({c for c, _ in undiagnosed}), z,
+                f"{len(undiagnosed)} more facets lie in one maximal cone only and not in the support's boundary "
+                f"(after {DIAGNOSED} diagnosed above), e.g. the facet {sorted(key)} of cone {k}, through {list(z or ())}",
+            )
+
+    def unmatched(self, k: int, normal: IntVector, key: frozenset[int], rays: list[IntVector], support: Cone, top: list[int]) -> None:
+        z = tuple(sum(col) for col in zip(*rays)) if rays else (0,) * self.fan.ambient_dim
+        locator = self.locate(top)
+        for j in locator.containing(z):
+            if j != k and self.pair(k, j):
+                return
+        scale = 1
+        for _ in range(400):
+            q = tuple(scale * x - y for x, y in zip(z, normal))
+            if support.contains(q) and not locator.containing(q):
+                self.add(
+                    GAP, (k,), q,
+                    f"beyond the facet {sorted(key)} of cone {k} {self.rays_text(k)} no cone covers {list(q)}",
+                )
+                return
+            scale *= 2
+        self.add(IMPROPER, (k,), z, f"the facet {sorted(key)} of cone {k} is in no other cone, but the points beyond it are covered")
+
+    def locate(self, top: list[int]) -> _Locator:
+        if self.locator is None:
+            self.locator = _Locator(self.cones, top)
+        return self.locator
+
+    def generic_point(self, top: list[int]) -> None:
+        first = top[0]
+        p = self.cones[first].relative_interior_point()
+        for j in self.locate(top).containing(p):
+            if j != first:
+                self.pair(first, j)
+
+    def lower(self, low: list[int], top: list[int]) -> None:
+        for k in low:
+            cone = self.cones[k]
+            p = cone.relative_interior_point()
+            for j in self.locate(top).containing(p)[:1]:
+                if cone.is_face_of(self.cones[j]):
+                    self.add(NOT_MAXIMAL, (k, j), p, f"cone {k} {self.rays_text(k)} is a face of cone {j} {self.rays_text(j)}")
+                else:
+                    self.pair(k, j)
+
+    def pairwise(self, active: list[int]) -> None:
+        for x, i in enumerate(active):
+            for j in active[x + 1 :]:
+                if not self.quick_common_face(i, j):
+                    self.pair(i, j)
+
+
+def verify(fan: Fan, support: Any = None) -> Report:
+    """Check exactly that ``fan`` is a fan and, unless ``support`` is ``None``, that its support
+    is ``support`` (see the module docstring for the method and its proof)."""
+    target = support_cone(support, fan.ambient_dim)
+    check = _Checker(fan)
+    cones = fan.maximal_cones
+    active: list[int] = []
+    keys: dict[tuple, int] = {}
+    for k, cone in enumerate(cones):
+        if cone.lineality != fan.lineality:
+            extra = next(v for v in cone.lineality if not Cone.from_rays([], fan.lineality, ambient_dim=fan.ambient_dim).contains(v))
+            check.add(LINEALITY, (k,), extra, f"cone {k} {check.rays_text(k)} contains the line through {list(extra)}, which is not in the fan's lineality space")
+            continue
+        if cone.key in keys:
+            check.add(DUPLICATE, (keys[cone.key], k), cone.relative_interior_point(), f"cones {keys[cone.key]} and {k} are the same cone {check.rays_text(k)}")
+            continue
+        keys[cone.key] = k
+        if target is not None:
+            outside = next((r for r in [*cone.rays, *cone.lineality, *(tuple(-x for x in v) for v in cone.lineality)] if not target.contains(r)), None)
+            if outside is not None:
+                check.add(OUTSIDE, (k,), outside, f"cone {k} {check.rays_text(k)} contains {list(outside)}, which is not in the support")
+                continue
+        active.append(k)
+    method = "facet matching"
+    if target is not None:
+        top = [k for k in active if cones[k].dim == target.dim]
+        low = [k for k in active if cones[k].dim < target.dim]
+        if not top:
+            point = _uncovered_point(target, [cones[k] for k in active])
+            check.add(GAP, (), point, f"no cone has the support's dimension {target.dim}; {list(point)} is not covered")
+        else:
+            check.facet_matching(top, target, low)
+            check.generic_point(top)
+            check.lower(low, top)
+    elif active:
+        method = _verify_without_support(check, active)
+    return Report(_describe(support, target), method, len(cones), tuple(check.found))
+
+
+def _verify_without_support(check: _Checker, active: list[int]) -> str:
+    cones = check.fan.maximal_cones
+    dim = max(cones[k].dim for k in active)
+    span = cones[active[0]].equations
+    if all(cones[k].dim == dim and cones[k].equations == span for k in active):
+        hull = Cone.from_rays([r for k in active for r in cones[k].rays], check.fan.lineality, ambient_dim=check.fan.ambient_dim)
+        trial = _Checker(check.fan)
+        trial.facet_matching(active, hull, [])
+        trial.generic_point(active)
+        if not trial.found:
+            return "facet matching (support: the convex hull of the rays)"
+        if any(v.kind != GAP for v in trial.found):
+            for v in trial.found:
+                if v.kind != GAP:
+                    check.add(v.kind, v.cones, v.point, v.message)
+            return "facet matching (support: the convex hull of the rays)"
+    check.pairwise(active)
+    return "pairwise comparison"
+
+
+def _uncovered_point(support: Cone, cones: Sequence[Cone]) -> IntVector:
+    """A point of the relative interior of ``support`` in none of the lower-dimensional cones:
+    on the curve q + t b_1 + ... + t^d b_d each proper subspace has at most d points."""
+    q = support.relative_interior_point()
+    basis = [*support.rays, *support.lineality]
+    for denominator in range(2, 2 + 64 * (1 + len(cones)) * (1 + len(basis))):
+        power = len(basis)
+        point = [x * denominator**power for x in q]
+        for i, b in enumerate(basis, start=1):
+            point = [x + y * denominator ** (power - i) for x, y in zip(point, b)]
+        point = tuple(point)
+        if support.relative_interior_contains(point) and not any(c.contains(point) for c in cones):
+            return _scaled(point)
+    return q

@@ -1,0 +1,245 @@
+"""A census of secondary fans over a family of decorated surfaces (``hyperfan census SPEC``).
+
+The spec file is a JSON object::
+
+    {
+      "jobs": 2,
+      "polytopality_max_cones": 100,
+      "surfaces": [
+        {"genus": 0, "punctures": [3, 4, 5], "decoration": "standard"},
+        {"genus": 0, "punctures": 4, "decoration": "random", "seeds": [1, 2, 3]},
+        {"genus": 1, "punctures": 3, "decoration": "standard"},
+        {"file": "examples/torus3_polymake.json"}
+      ]
+    }
+
+Each entry of ``surfaces`` gives one or more surfaces (one row each):
+
+``genus`` and ``punctures`` (a number or a list of numbers), with ``decoration``
+    ``"standard"``: the library's standard triangulation with all lengths 1 (the sphere's
+    pin-cushion, tetrahedron or bipyramid; the ``(4g+2)``-gon coned to a centre for three
+    punctures; the square torus for genus 1 with 4 punctures; otherwise the standard
+    triangulation of :func:`hyperfan.surface.library.random_surface`), or ``"random"``: a
+    random gluing with random lengths, one surface per entry of ``seeds`` (default ``[1]``),
+    reproducible (:func:`~hyperfan.surface.library.random_surface`).
+``file``
+    a surface file in any format hyperfan reads.
+``name`` (optional)
+    the row's label.
+
+``jobs`` (default 1; ``--jobs`` overrides): surfaces are computed in that many worker
+processes, each surface serially.  ``polytopality_max_cones`` (default 100): the exact
+polytopality test (:mod:`hyperfan.polyhedra.polytopal`, an exact LP over all walls) is run, and
+its certificate checked independently, for fans with at most that many maximal cones; the
+column says ``skipped`` for larger ones (the 5-punctured sphere's 286 cones take about two
+minutes).
+
+Columns of a row: genus, punctures, decoration; maximal cones; rays; f-vector; interior facets
+needing several flips (more than one edge weakly Delaunay on them); facets whose flips do not
+commute (two of those edges share a triangle, thesis 5.2); triangulations met with
+lower-dimensional or empty cones (the input triangulation and the intermediate
+triangulations of crossings with several flips, made by reverse search from its side of
+each facet, counted once each by a label-free fingerprint, :func:`triangulation_fingerprint`;
+``k (e empty)``); the polytopality certificate (``yes, checked``: the heights of a secondary
+polyhedron were found and checked; ``NO, Farkas checked``; ``skipped``); seconds.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any, Optional
+
+from ..errors import FormatError, InputError
+from ..surface import library
+from ..surface.formats import from_data, read_surface, to_data
+from ..surface.triangulation import DecoratedTriangulation
+from .checkpoint import read_json
+from .reverse_search import triangulation_fingerprint
+from .triangulation_cone import TriangulationCone
+
+__all__ = ["CensusRow", "read_spec", "surfaces_of", "census_row", "run_census", "format_table"]
+
+COLUMNS = [
+    ("surface", "surface"),
+    ("genus", "g"),
+    ("punctures", "n"),
+    ("decoration", "decoration"),
+    ("maximal_cones", "maximal cones"),
+    ("rays", "rays"),
+    ("f_vector", "f-vector"),
+    ("several_flips", "facets needing several flips"),
+    ("noncommuting", "facets with non-commuting flips"),
+    ("lower_dimensional", "triangulations with lower-dim./empty cones"),
+    ("polytopal", "polytopality certificate"),
+    ("seconds", "seconds"),
+]
+
+
+@dataclass
+class CensusRow:
+    surface: str
+    genus: int
+    punctures: int
+    decoration: str
+    maximal_cones: int
+    rays: int
+    f_vector: str
+    several_flips: int
+    noncommuting: int
+    lower_dimensional: str
+    polytopal: str
+    seconds: float
+
+
+def read_spec(path: str | Path) -> dict[str, Any]:
+    spec = read_json(path)
+    if not isinstance(spec, dict) or not isinstance(spec.get("surfaces"), list) or not spec["surfaces"]:
+        raise FormatError(f"{path}: a census spec is a JSON object with a non-empty list \"surfaces\"")
+    spec["_folder"] = str(Path(path).resolve().parent)
+    return spec
+
+
+def standard_surface(genus: int, punctures: int) -> DecoratedTriangulation:
+    """The standard triangulation of the surface of that type, all lengths 1."""
+    if genus == 0:
+        return library.sphere(punctures)
+    if punctures == 3:
+        return library.genus_three_punctures(genus)
+    if (genus, punctures) == (1, 4):
+        return library.square_torus()
+    if 2 - 2 * genus - punctures >= 0 or punctures < 1:
+        raise InputError(f"no hyperbolic surface of genus {genus} with {punctures} punctures")
+    from ..surface.library import _standard_faces  # the standard gluing random_surface starts from
+
+    faces = _standard_faces(genus, punctures)
+    return DecoratedTriangulation(faces, [1] * (3 * len(faces) // 2))
+
+
+def surfaces_of(spec: dict[str, Any]) -> list[tuple[str, str, DecoratedTriangulation]]:
+    """``(name, decoration, surface)`` for every row of the spec, in order."""
+    result = []
+    folder = Path(spec.get("_folder", "."))
+    for number, entry in enumerate(spec["surfaces"]):
+        where = f"surfaces[{number}]"
+        if not isinstance(entry, dict):
+            raise InputError(f"{where} must be an object")
+        if "file" in entry:
+            path = Path(entry["file"])
+            if not path.is_absolute() and not path.exists():
+                path = folder / path
+            surface = read_surface(path)
+            result.append((entry.get("name", Path(entry["file"]).stem), "file", surface))
+            continue
+        if "genus" not in entry or "punctures" not in entry:
+            raise InputError(f"{where} needs \"genus\" and \"punctures\" (or a \"file\")")
+        genus = entry["genus"]
+        punctures = entry["punctures"] if isinstance(entry["punctures"], list) else [entry["punctures"]]
+        decoration = entry.get("decoration", "standard")
+        if decoration not in ("standard", "random"):
+            raise InputError(f"{where}: decoration must be \"standard\" or \"random\", not {decoration!r}")
+        for n in punctures:
+            if not isinstance(genus, int) or not isinstance(n, int):
+                raise InputError(f"{where}: genus and punctures must be integers")
+            if decoration == "standard":
+                name = entry.get("name", f"g{genus} n{n} standard")
+                result.append((name, "standard", standard_surface(genus, n)))
+            else:
+                for seed in entry.get("seeds", [1]):
+                    name = entry.get("name", f"g{genus} n{n} random") + f" seed {seed}"
+                    result.append((name, f"random (seed {seed})", library.random_surface(genus, n, seed=seed)))
+    return result
+
+
+def census_row(name: str, decoration: str, surface: DecoratedTriangulation, polytopality_max_cones: int = 100) -> CensusRow:
+    """One row of the census (see the module docstring)."""
+    from .parallel import run_reverse_search
+
+    started = time.perf_counter()
+    run = run_reverse_search(surface, inspect=True)
+    fan = run.fan
+    met: dict[str, int] = {}
+    start = TriangulationCone(surface)
+    if not start.cone.is_full_dimensional:
+        met[triangulation_fingerprint(surface)] = start.cone.dim
+    for record in run.records:
+        for fingerprint, dim in record.lower_dimensional:
+            met.setdefault(fingerprint, dim)
+    empty = sum(1 for d in met.values() if d == 0)
+    polytopal = "skipped"
+    if len(fan.maximal_cones) <= polytopality_max_cones:
+        polytopal = _polytopality(fan)
+    return CensusRow(
+        name,
+        surface.genus,
+        surface.num_punctures,
+        decoration,
+        len(fan.maximal_cones),
+        len(fan.rays),
+        " ".join(map(str, fan.f_vector)),
+        len(fan.facets_needing_several_flips()),
+        len(fan.facets_with_noncommuting_flips()),
+        f"{len(met)} ({empty} empty)",
+        polytopal,
+        round(time.perf_counter() - started, 2),
+    )
+
+
+def _polytopality(fan) -> str:
+    try:
+        from ..polyhedra.fan import Fan
+        from ..polyhedra.polytopal import check_certificate, polytopality
+    except ImportError:
+        return "unavailable"
+    plain = Fan(fan.rays, [c.ray_indices for c in fan.maximal_cones])
+    result = polytopality(plain)
+    verdict = check_certificate(plain, result.certificate_data())
+    if result.polytopal and verdict.startswith("polytopal"):
+        return "yes, checked"
+    if not result.polytopal and verdict.startswith("not polytopal"):
+        return "NO, Farkas checked"
+    return f"unchecked: {verdict}"
+
+
+def _row_task(payload: tuple[str, str, dict[str, Any], int]) -> dict[str, Any]:
+    name, decoration, data, limit = payload
+    return asdict(census_row(name, decoration, from_data(data), limit))
+
+
+def run_census(spec: dict[str, Any], jobs: Optional[int] = None, progress=None) -> list[CensusRow]:
+    """Every row of the spec, computed on ``jobs`` processes (default: the spec's ``jobs``)."""
+    jobs = int(jobs or spec.get("jobs", 1))
+    if jobs < 1:
+        raise InputError(f"jobs must be at least 1, got {jobs}")
+    limit = int(spec.get("polytopality_max_cones", 100))
+    payloads = [(name, decoration, to_data(s), limit) for name, decoration, s in surfaces_of(spec)]
+    if jobs == 1 or len(payloads) == 1:
+        rows = []
+        for p in payloads:
+            rows.append(_row_task(p))
+            if progress is not None:
+                progress(len(rows), len(payloads))
+    else:
+        import multiprocessing
+        from concurrent.futures import ProcessPoolExecutor
+
+        context = multiprocessing.get_context("fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn")
+        with ProcessPoolExecutor(max_workers=jobs, mp_context=context) as pool:
+            rows = []
+            for row in pool.map(_row_task, payloads):
+                rows.append(row)
+                if progress is not None:
+                    progress(len(rows), len(payloads))
+    return [CensusRow(**r) for r in rows]
+
+
+def format_table(rows: list[CensusRow]) -> str:
+    """The census as a Markdown table."""
+    head = "| " + " | ".join(title for _, title in COLUMNS) + " |"
+    rule = "|" + "|".join("---" for _ in COLUMNS) + "|"
+    lines = [head, rule]
+    for row in rows:
+        values = asdict(row)
+        lines.append("| " + " | ".join(str(values[key]) for key, _ in COLUMNS) + " |")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,148 @@
+"""The streamed fan file ``hyperfan-fan-stream/1``: one maximal cone per line.
+
+A fan with a hundred thousand maximal cones does not fit comfortably in one JSON document
+(writing ``hyperfan-fan/1`` builds it whole in memory first).  The stream is written while
+the traversal runs, one line per cone, and read back one line at a time.  It is JSON lines
+(UTF-8, one JSON object per line, ``\\n`` after each):
+
+line 1, the header
+    ``{"format": "hyperfan-fan-stream/1", "generator": "hyperfan 0.1.0", "surface": {...},
+    "ambient_dim": n, "root_point": [q_0, ..., q_{n-1}]}``: the input surface (hyperfan
+    surface format, punctures explicit) and the point ``q`` that fixes the reverse-search
+    tree (:mod:`hyperfan.secondary.reverse_search`).
+one line per maximal cone, in no particular order
+    ``{"rays": [[...], ...], "triangulation": {...}, "removed_edges": [...], "facets": [...]}``:
+    the cone's primitive rays (sorted; the cone is their conical hull), a triangulation
+    Delaunay on it (surface format, punctures explicit), its edges weakly Delaunay on the
+    whole cone, and per facet its inner ``normal``, the indices of its ``rays`` in the cone's
+    own ray list, ``boundary`` (whether it lies in a coordinate hyperplane), the edges
+    ``weakly_delaunay`` on it and the ``flips`` the perturbed flip algorithm made to cross it
+    from this cone (``null`` when it was crossed from the other side).  Rays are written as
+    vectors, not as global indices, so that a line needs no knowledge of the others.
+    An optional ``lower_dimensional`` lists fingerprints of intermediate triangulations
+    with lower-dimensional cones (census runs only).
+the last line, only in a complete file
+    ``{"end": true, "maximal_cones": N}`` (files written from memory by :func:`write_stream`
+    also give ``"rays": R``).
+
+A file without the end line is incomplete (a run still going, or killed: its checkpoint
+can resume it).  :func:`read_stream` checks the header and, by default, the end line;
+:func:`fan_from_stream` builds the :class:`~hyperfan.secondary.traversal.SurfaceFan`;
+:func:`stream_summary` counts cones, rays and the f-vector in one pass, holding only the
+set of faces (as sets of ray indices), never the cones' triangulations.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import IO, Any, Iterator
+
+from .. import __version__
+from ..errors import FormatError
+from ..surface.formats import from_data, to_data
+from ..surface.triangulation import DecoratedTriangulation
+from .reverse_search import ConeRecord, FaceCounter, assemble_fan
+from .traversal import SurfaceFan
+
+STREAM_FORMAT = "hyperfan-fan-stream/1"
+
+__all__ = ["STREAM_FORMAT", "header", "dump_line", "read_stream", "fan_from_stream", "stream_summary", "write_stream"]
+
+
+def header(surface: DecoratedTriangulation, root_point: tuple[int, ...]) -> dict[str, Any]:
+    return {
+        "format": STREAM_FORMAT,
+        "generator": f"hyperfan {__version__}",
+        "surface": to_data(surface),
+        "ambient_dim": surface.num_punctures,
+        "root_point": list(root_point),
+    }
+
+
+def dump_line(data: dict[str, Any]) -> str:
+    return json.dumps(data, separators=(",", ":")) + "\n"
+
+
+def _open(path: str | Path) -> IO[str]:
+    try:
+        return Path(path).open()
+    except OSError as error:
+        raise FormatError(f"cannot read {path}: {error.strerror}") from None
+
+
+def read_stream(path: str | Path, require_end: bool = True) -> tuple[dict[str, Any], Iterator[ConeRecord]]:
+    """The header and an iterator over the cone records of a streamed fan file.
+
+    The iterator raises :class:`FormatError` at the end if the file has no end line (unless
+    ``require_end=False``) or if the end line's count disagrees with the lines read.
+    """
+    handle = _open(path)
+    first = handle.readline()
+    try:
+        head = json.loads(first)
+    except json.JSONDecodeError:
+        handle.close()
+        raise FormatError(f"{path}: line 1 is not JSON; expected a {STREAM_FORMAT} header") from None
+    if not isinstance(head, dict) or head.get("format") != STREAM_FORMAT:
+        handle.close()
+        raise FormatError(f"{path}: not a streamed fan file (expected \"format\": \"{STREAM_FORMAT}\" on line 1)")
+
+    def records() -> Iterator[ConeRecord]:
+        count = 0
+        ended = False
+        with handle:
+            for number, line in enumerate(handle, start=2):
+                if not line.endswith("\n"):
+                    if require_end:
+                        raise FormatError(f"{path}: line {number} is cut off (the run was interrupted)")
+                    return
+                try:
+                    data = json.loads(line)
+                except json.JSONDecodeError as error:
+                    raise FormatError(f"{path}: line {number}: malformed JSON: {error.msg}") from None
+                if data.get("end"):
+                    if data.get("maximal_cones") != count:
+                        raise FormatError(f"{path}: the end line counts {data.get('maximal_cones')} cones, the file has {count}")
+                    ended = True
+                    break
+                count += 1
+                yield ConeRecord.from_json(data)
+        if require_end and not ended:
+            raise FormatError(f"{path}: no end line: the fan is incomplete (resume the run from its checkpoint)")
+
+    return head, records()
+
+
+def fan_from_stream(path: str | Path, seconds: float = 0.0, backend: Any = None) -> SurfaceFan:
+    """The whole fan of a complete streamed fan file (checked as :func:`assemble_fan` does)."""
+    head, records = read_stream(path)
+    surface = from_data(head["surface"], backend)
+    return assemble_fan(surface, records, seconds)
+
+
+def write_stream(path: str | Path, surface: DecoratedTriangulation, root_point: tuple[int, ...], records: list[ConeRecord]) -> None:
+    """Write a complete streamed fan file (atomically) from records held in memory."""
+    path = Path(path)
+    tmp = path.with_name(path.name + ".tmp")
+    rays: set[tuple[int, ...]] = set()
+    with tmp.open("w") as handle:
+        handle.write(dump_line(header(surface, root_point)))
+        for record in records:
+            rays.update(record.rays)
+            handle.write(dump_line(record.to_json()))
+        handle.write(dump_line({"end": True, "maximal_cones": len(records), "rays": len(rays)}))
+    tmp.replace(path)
+
+
+def stream_summary(path: str | Path) -> dict[str, Any]:
+    """Maximal cones, rays and f-vector of a streamed fan file, in one pass.
+
+    Memory: the set of all faces of the fan as sorted tuples of ray indices (for the
+    6-punctured sphere about 28 thousand faces), plus one cone at a time.
+    """
+    head, records = read_stream(path)
+    counter = FaceCounter(head["ambient_dim"])
+    for record in records:
+        counter.add(record)
+    return {"maximal cones": counter.cones, "rays": len(counter.ray_index), "f_vector": counter.f_vector()}

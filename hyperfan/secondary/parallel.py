@@ -1,0 +1,294 @@
+"""Reverse search in parallel: worker processes on one machine, or a Dask cluster.
+
+The reverse-search tree (:mod:`hyperfan.secondary.reverse_search`) splits into independent
+subtrees.  A *task* is a list of subtree roots (triangulations, shipped as hyperfan surface
+data, :func:`hyperfan.surface.formats.to_data`) and a budget: a worker walks the subtrees
+depth first, expands at most ``budget`` cones and sends back their records and the roots of
+what it did not reach; the master turns those into new tasks.  Workers share nothing, so the
+same loop runs on
+
+* ``jobs=1``: in this process;
+* ``jobs=N``: ``N`` worker processes (:class:`concurrent.futures.ProcessPoolExecutor`);
+* ``dask="local"``: an embedded ``dask.distributed.LocalCluster`` with ``jobs`` single-threaded
+  worker processes, or ``dask="tcp://host:8786"``: the scheduler of a real cluster whose
+  workers have hyperfan installed (``pip install hyperfan[scale]``).
+
+Load balance: budgets start small (so that the first tasks spread the tree over the workers
+quickly) and grow with the number of cones done; left-over roots are split into several
+tasks while fewer than two tasks per worker are queued or running.
+
+Checkpoints (:mod:`hyperfan.secondary.checkpoint`): with ``checkpoint=PATH`` every finished
+task's cones are appended to the stream ``PATH.cones.jsonl`` at once, and every ``interval``
+seconds the state (stream length and the roots still to walk, running tasks included) is
+written atomically; ``resume=True`` continues from it.  The fan of a resumed run is exactly
+the fan of an uninterrupted one: the tree does not depend on timing, only the order of the
+lines in the stream does.
+
+>>> from hyperfan.surface.library import tetrahedron
+>>> run = run_reverse_search(tetrahedron(), jobs=1)
+>>> len(run.fan.maximal_cones), run.fan.f_vector
+(47, (42, 132, 138, 47))
+"""
+
+from __future__ import annotations
+
+import os
+import resource
+import time
+from collections import deque
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Optional
+
+from ..errors import InputError
+from ..surface.formats import from_data, to_data
+from ..surface.triangulation import DecoratedTriangulation
+from .checkpoint import State, read_state, stream_path_of, write_state
+from .fan_stream import dump_line, fan_from_stream, header
+from .reverse_search import ConeRecord, assemble_fan, explore_task, root_of
+from .traversal import SurfaceFan
+
+__all__ = ["RunResult", "run_reverse_search", "peak_memory_mib"]
+
+ProgressCallback = Callable[[int, int], None]
+
+
+def peak_memory_mib() -> dict[str, float]:
+    """Peak resident memory (MiB) of this process and of the largest finished child process."""
+    own = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    children = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
+    return {"main": round(own, 1), "largest child": round(children, 1)}
+
+
+@dataclass
+class RunResult:
+    """What :func:`run_reverse_search` did: the fan (when assembled), where the stream is,
+    how many tasks ran and how long it took (``seconds`` includes earlier, resumed parts)."""
+
+    surface: DecoratedTriangulation
+    root_point: tuple[int, ...]
+    cones: int
+    seconds: float
+    tasks: int
+    workers: int
+    kind: str = "serial"
+    fan: Optional[SurfaceFan] = None
+    stream: Optional[Path] = None
+    records: list[ConeRecord] = field(default_factory=list)
+    resumed: bool = False
+
+
+class _DoneFuture:
+    def __init__(self, value: Any):
+        self.value = value
+
+    def result(self) -> Any:
+        return self.value
+
+
+class _Executor:
+    """submit / wait for the first finished / close, over the three kinds of workers."""
+
+    def __init__(self, jobs: int, dask: str | None):
+        self.kind = "serial"
+        self.slots = 1
+        self._pool: Any = None
+        self._client: Any = None
+        self._cluster: Any = None
+        if dask is not None:
+            try:
+                from dask.distributed import Client, LocalCluster
+            except ImportError:
+                raise InputError("--dask needs dask.distributed: pip install 'hyperfan[scale]'") from None
+            import logging
+
+            self.kind = "dask"
+            if dask in ("", "local"):
+                self._cluster = LocalCluster(
+                    n_workers=max(1, jobs),
+                    threads_per_worker=1,
+                    processes=True,
+                    dashboard_address=None,
+                    silence_logs=logging.ERROR,
+                )
+                self._client = Client(self._cluster)
+            else:
+                self._client = Client(dask)
+            self.slots = max(1, sum(self._client.nthreads().values()))
+        elif jobs > 1:
+            import multiprocessing
+            from concurrent.futures import ProcessPoolExecutor
+
+            self.kind = "processes"
+            self.slots = jobs
+            # fork where there is one: no re-import of the caller's main module (a script
+            # without a main guard works), and the master has no threads at this point
+            methods = multiprocessing.get_all_start_methods()
+            context = multiprocessing.get_context("fork" if "fork" in methods else "spawn")
+            self._pool = ProcessPoolExecutor(max_workers=jobs, mp_context=context)
+
+    def submit(self, payload: Any) -> Any:
+        if self.kind == "dask":
+            return self._client.submit(explore_task, payload, pure=False)
+        if self.kind == "processes":
+            return self._pool.submit(explore_task, payload)
+        return _DoneFuture(explore_task(payload))
+
+    def wait_first(self, futures: list[Any]) -> list[Any]:
+        if self.kind == "dask":
+            from dask.distributed import wait
+
+            return list(wait(futures, return_when="FIRST_COMPLETED").done)
+        if self.kind == "processes":
+            from concurrent.futures import FIRST_COMPLETED, wait
+
+            return list(wait(futures, return_when=FIRST_COMPLETED).done)
+        return list(futures)
+
+    def close(self) -> None:
+        if self._pool is not None:
+            self._pool.shutdown(cancel_futures=True)
+        if self._client is not None:
+            self._client.close()
+        if self._cluster is not None:
+            self._cluster.close()
+
+
+def _split(roots: list[Any], parts: int) -> list[list[Any]]:
+    parts = max(1, min(parts, len(roots)))
+    return [roots[i::parts] for i in range(parts)]
+
+
+def run_reverse_search(
+    surface: DecoratedTriangulation | None = None,
+    *,
+    jobs: int = 1,
+    dask: str | None = None,
+    checkpoint: str | Path | None = None,
+    stream: str | Path | None = None,
+    resume: bool = False,
+    interval: float = 60.0,
+    budget: int | None = None,
+    assemble: bool = True,
+    inspect: bool = False,
+    progress: ProgressCallback | None = None,
+) -> RunResult:
+    """The secondary fan by reverse search, serially, on ``jobs`` processes or on Dask.
+
+    ``checkpoint``: keep a checkpoint there (and the cone stream beside it, or at ``stream``,
+    see :mod:`hyperfan.secondary.checkpoint`), written every ``interval`` seconds; ``resume``:
+    continue the run of that checkpoint (``surface`` may then be omitted; if given it must be
+    the checkpoint's).  ``budget``: cones per task (default adaptive).  ``assemble=False``
+    leaves the fan in the stream (``checkpoint`` needed) instead of building a
+    :class:`SurfaceFan` in memory.  ``inspect``: census data on intermediate triangulations.
+    """
+    if jobs < 1:
+        raise InputError(f"jobs must be at least 1, got {jobs}")
+    if resume and checkpoint is None:
+        raise InputError("resuming needs the checkpoint file (--checkpoint PATH)")
+    if not assemble and checkpoint is None:
+        raise InputError("a fan left in a stream needs a checkpoint path (the stream lives beside it)")
+    if stream is not None and checkpoint is None:
+        raise InputError("streaming cones while the traversal runs needs a checkpoint path")
+    started = time.perf_counter()
+    stream_handle = None
+    state: State | None = None
+    records: list[ConeRecord] = []
+    if resume:
+        state = read_state(checkpoint)  # type: ignore[arg-type]
+        stored = from_data(state.surface, state.arithmetic)
+        if surface is not None and to_data(surface) != to_data(stored):
+            raise InputError(f"the checkpoint {checkpoint} is of another surface")
+        surface = stored
+        q = tuple(state.root_point)
+        stream_path = Path(checkpoint).parent / state.stream  # type: ignore[arg-type]
+        if stream is not None and Path(stream).resolve() != stream_path.resolve():
+            raise InputError(f"the checkpoint {checkpoint} streams its cones to {stream_path}, not to {stream}")
+        stream_handle = stream_path.open("r+b") if stream_path.exists() else None
+        if stream_handle is None:
+            raise InputError(f"the cone stream {stream_path} of checkpoint {checkpoint} is missing")
+        stream_handle.truncate(state.stream_bytes)  # lines past the state are redone
+        stream_handle.seek(state.stream_bytes)
+        pending: deque[list[Any]] = deque(state.pending)
+        done = state.cones
+    else:
+        if surface is None:
+            raise InputError("no surface given")
+        root, q = root_of(surface)
+        pending = deque([[to_data(root.triangulation)]])
+        done = 0
+        if checkpoint is not None:
+            stream_path = Path(stream) if stream is not None else stream_path_of(checkpoint)
+            stream_handle = stream_path.open("wb")
+            stream_handle.write(dump_line(header(surface, q)).encode())
+            relative = os.path.relpath(stream_path.resolve(), Path(checkpoint).resolve().parent)
+            state = State(to_data(surface), list(q), relative, stream_handle.tell(), 0, [list(t) for t in pending])
+            state.arithmetic = surface.backend.name
+            _save(checkpoint, state, stream_handle, pending, {}, done, 0.0)
+    previous = state.elapsed if state is not None else 0.0
+    executor = _Executor(jobs, dask) if (pending or not resume) else _Executor(1, None)
+    inflight: dict[Any, list[Any]] = {}
+    tasks = 0
+    last_save = time.monotonic()
+    try:
+        while pending or inflight:
+            while pending and len(inflight) < executor.slots:
+                roots = pending.popleft()
+                size = budget or _adaptive_budget(done, executor.slots, checkpoint is not None)
+                if executor.kind == "serial" and budget is None and checkpoint is None:
+                    size = None  # one task walks the whole tree
+                future = executor.submit((roots, q, size, inspect, surface.backend.name))
+                inflight[future] = roots
+                tasks += 1
+            for future in executor.wait_first(list(inflight)):
+                del inflight[future]
+                found, left = future.result()
+                done += len(found)
+                if stream_handle is not None:
+                    stream_handle.write("".join(dump_line(r) for r in found).encode())
+                if assemble:
+                    records.extend(ConeRecord.from_json(r) for r in found)
+                if left:
+                    queued = len(pending) + len(inflight)
+                    want = 2 * executor.slots - queued
+                    pending.extend(_split(left, want) if want > 1 else [left])
+                if progress is not None:
+                    progress(done, done + sum(len(t) for t in pending) + sum(len(t) for t in inflight.values()))
+            if state is not None and (time.monotonic() - last_save >= interval or not (pending or inflight)):
+                _save(checkpoint, state, stream_handle, pending, inflight, done, previous + time.perf_counter() - started)
+                last_save = time.monotonic()
+    finally:
+        executor.close()
+    seconds = previous + time.perf_counter() - started
+    stream = None
+    if stream_handle is not None and state is not None:
+        if not state.complete:
+            stream_handle.write(dump_line({"end": True, "maximal_cones": done}).encode())
+            state.complete = True
+            _save(checkpoint, state, stream_handle, deque(), {}, done, seconds)
+        stream_handle.close()
+        stream = Path(checkpoint).parent / state.stream  # type: ignore[arg-type]
+    result = RunResult(surface, q, done, seconds, tasks, executor.slots, executor.kind, stream=stream, resumed=resume)
+    if assemble:
+        if resume and stream is not None:
+            result.fan = fan_from_stream(stream, seconds, surface.backend)  # cones of earlier parts live in the stream only
+        else:
+            result.fan = assemble_fan(surface, records, seconds)
+            result.records = records
+    return result
+
+
+def _adaptive_budget(done: int, slots: int, checkpointing: bool) -> int:
+    if slots == 1:
+        return 64 if checkpointing else 4096
+    return max(8, min(512, done // (4 * slots)))
+
+
+def _save(checkpoint, state: State, handle, pending, inflight, done: int, elapsed: float) -> None:
+    handle.flush()
+    os.fsync(handle.fileno())
+    state.stream_bytes = handle.tell()
+    state.cones = done
+    state.pending = [list(t) for t in inflight.values()] + [list(t) for t in pending]
+    state.elapsed = elapsed
+    write_state(checkpoint, state)

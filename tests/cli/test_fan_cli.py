@@ -1,0 +1,202 @@
+"""``hyperfan fan SURFACE [-o FAN.json]``: the summary, exit statuses, the fan file.
+
+In-process through ``hyperfan.cli.main.main`` (fast), and a few runs of ``python -m
+hyperfan`` as a real process (the entry point, exit statuses, no progress off a terminal).
+Expected numbers come from the thesis and polymake (shared/peers/surfaces/README.md).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import pty
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from hyperfan.cli.main import main
+from hyperfan.secondary.fan_file import read_fan_data, surface_of
+from hyperfan.surface.formats import read_surface, to_data
+from hyperfan.surface.library import tetrahedron
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+
+
+def run(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "hyperfan", *args], capture_output=True, text=True, timeout=120)
+
+
+def summary(text: str) -> dict[str, str]:
+    """The ``key: value`` lines of the summary."""
+    fields = {}
+    for line in text.splitlines():
+        key, sep, value = line.partition(":")
+        if sep:
+            fields[key.strip()] = value.strip()
+    return fields
+
+
+@pytest.mark.parametrize(
+    "example, expected",
+    [
+        ("thrice_punctured_sphere.json", {"punctures": "3", "genus": "0", "edges": "3", "maximal cones": "4", "rays": "6", "f-vector": "6 9 4"}),
+        ("tetrahedron.json", {"punctures": "4", "genus": "0", "edges": "6", "maximal cones": "47", "rays": "42",
+                              "f-vector": "42 132 138 47", "facets needing several flips": "0"}),
+        ("tetrahedron_generic.json", {"maximal cones": "53", "rays": "60", "f-vector": "60 168 162 53"}),
+        ("torus3_polymake.json", {"punctures": "3", "genus": "1", "edges": "9", "maximal cones": "13", "f-vector": "14 26 13"}),
+        ("hexagonal_torus.json", {"maximal cones": "4", "f-vector": "6 9 4", "facets needing several flips": "3"}),
+        ("tetrahedron_halfedges.json", {"maximal cones": "47", "f-vector": "42 132 138 47"}),
+    ],  # fmt: skip
+)
+def test_summary(example, expected, capsys):
+    assert main(["fan", str(EXAMPLES / example), "--quiet"]) == 0
+    out = capsys.readouterr().out
+    fields = summary(out)
+    for key in ("punctures", "genus", "edges", "maximal cones", "rays", "f-vector",
+                "facets needing several flips", "facets with non-commuting flips", "time"):  # fmt: skip
+        assert key in fields, f"the summary has no {key!r} line:\n{out}"
+    for key, value in expected.items():
+        assert fields[key] == value, key
+    assert fields["time"].endswith(" s") and float(fields["time"][:-2]) >= 0
+
+
+def test_summary_reports_noncommuting_flips(capsys):
+    """polymake's 13-cone torus has facets whose weakly Delaunay edges share a triangle."""
+    assert main(["fan", str(EXAMPLES / "torus3_polymake.json"), "--quiet"]) == 0
+    fields = summary(capsys.readouterr().out)
+    assert int(fields["facets with non-commuting flips"]) > 0
+    assert int(fields["facets needing several flips"]) >= int(fields["facets with non-commuting flips"])
+
+
+def test_polymake_format_input(tmp_path, capsys):
+    path = tmp_path / "tetrahedron_polymake.json"
+    path.write_text(json.dumps(to_data(tetrahedron([1, 2, 3, 4, 5, 6]), "polymake")))
+    assert main(["fan", str(path), "--quiet"]) == 0
+    assert summary(capsys.readouterr().out)["f-vector"] == "60 168 162 53"
+
+
+def test_check_gives_the_same_summary(capsys):
+    path = str(EXAMPLES / "torus3_polymake.json")
+    assert main(["fan", path, "--quiet"]) == 0
+    plain = summary(capsys.readouterr().out)
+    assert main(["fan", path, "--quiet", "--check"]) == 0
+    checked = summary(capsys.readouterr().out)
+    plain.pop("time"), checked.pop("time")
+    assert checked == plain
+
+
+def test_output_file(tmp_path, capsys):
+    out = tmp_path / "fan.json"
+    assert main(["fan", str(EXAMPLES / "tetrahedron.json"), "--quiet", "-o", str(out)]) == 0
+    fields = summary(capsys.readouterr().out)
+    assert fields["written"] == str(out)
+    data = read_fan_data(out)
+    assert data["format"] == "hyperfan-fan/1"
+    assert len(data["maximal_cones"]) == 47 and data["f_vector"] == [42, 132, 138, 47]
+    assert surface_of(data) == read_surface(EXAMPLES / "tetrahedron.json")
+    assert not list(tmp_path.glob("*.tmp"))
+
+
+def test_output_file_records_the_command(tmp_path):
+    out = tmp_path / "fan.json"
+    done = run("fan", str(EXAMPLES / "thrice_punctured_sphere.json"), "-o", str(out))
+    assert done.returncode == 0, done.stderr
+    data = json.loads(out.read_text())
+    assert data["command"].startswith("hyperfan fan ")
+    assert str(out) in data["command"]
+
+
+def test_real_process_is_quiet_off_a_terminal():
+    done = run("fan", str(EXAMPLES / "tetrahedron.json"))
+    assert done.returncode == 0
+    assert done.stderr == ""  # no progress display when stderr is not a terminal
+    assert summary(done.stdout)["maximal cones"] == "47"
+
+
+BAD_INPUT = {
+    "missing_file": None,
+    "malformed_json": '{"triangulation": ',
+    "not_an_object": "[1, 2]",
+    "unknown_format": '{"faces": []}',
+    "float_length": '{"triangulation": "(0,1,2)(~0,~2,~1)", "lengths": [1.5, 1, 1]}',
+    "negative_length": '{"triangulation": "(0,1,2)(~0,~2,~1)", "lengths": ["1", "-1", "1"]}',
+    "too_few_lengths": '{"triangulation": "(0,1,2)(~0,~2,~1)", "lengths": ["1", "1"]}',
+    "no_twin": '{"triangulation": "(0,1,2)(~0,~2,3)", "lengths": ["1", "1", "1", "1"]}',
+    "two_sides": '{"triangulation": "(0,1,2)(~0,~2)", "lengths": ["1", "1", "1"]}',
+    "bad_punctures": '{"triangulation": "(0,1,2)(~0,~2,~1)", "lengths": ["1", "1", "1"], "punctures": [[0, 0], [0, 0], [0, 0]]}',
+    "bad_dcel": '{"DCEL": [[1, 0, 2, 5], [2, 1, 4, 1], [0, 2, 0, 0]], "PENNER_COORDINATES": [1, 1, 1]}',
+}
+
+
+@pytest.mark.parametrize("name", BAD_INPUT)
+def test_bad_input_exits_2(name, tmp_path, capsys):
+    path = tmp_path / f"{name}.json"
+    if BAD_INPUT[name] is not None:
+        path.write_text(BAD_INPUT[name])
+    assert main(["fan", str(path), "--quiet"]) == 2
+    captured = capsys.readouterr()
+    assert captured.err.startswith("hyperfan fan: error: ")
+    assert "Traceback" not in captured.err
+    assert "maximal cones" not in captured.out
+
+
+def test_bad_input_exits_2_in_a_real_process(tmp_path):
+    path = tmp_path / "bad.json"
+    path.write_text(BAD_INPUT["float_length"])
+    done = run("fan", str(path))
+    assert done.returncode == 2
+    assert "float" in done.stderr and "Traceback" not in done.stderr
+
+
+def test_usage_errors_exit_2():
+    assert run("fan").returncode == 2  # no surface
+    assert run("fan", str(EXAMPLES / "tetrahedron.json"), "--no-such-option").returncode == 2
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="bug: -o into a missing directory raises FileNotFoundError from write_fan (traceback, exit 1) "
+    "after the whole fan was computed; expected exit 2 and a message",
+)
+def test_unwritable_output_exits_2(tmp_path):
+    done = run("fan", str(EXAMPLES / "thrice_punctured_sphere.json"), "-o", str(tmp_path / "missing" / "fan.json"))
+    assert done.returncode == 2
+    assert "Traceback" not in done.stderr
+
+
+def test_help():
+    done = run("fan", "--help")
+    assert done.returncode == 0
+    assert "-o" in done.stdout and "hyperfan-fan/1" in done.stdout
+
+
+def test_progress_on_a_terminal():
+    """On a terminal the command shows progress on stderr (and clears it); --quiet silences it."""
+
+    def stderr_on_a_terminal(*args: str) -> tuple[int, str]:
+        master, slave = pty.openpty()
+        try:
+            done = subprocess.run(
+                [sys.executable, "-m", "hyperfan", "fan", str(EXAMPLES / "tetrahedron.json"), *args],
+                stdout=subprocess.PIPE, stderr=slave, timeout=120,
+            )  # fmt: skip
+            os.close(slave)
+            chunks = []
+            while True:
+                try:
+                    chunk = os.read(master, 4096)
+                except OSError:  # the terminal is closed once everything was read
+                    break
+                if not chunk:
+                    break
+                chunks.append(chunk)
+            return done.returncode, b"".join(chunks).decode()
+        finally:
+            os.close(master)
+
+    status, text = stderr_on_a_terminal()
+    assert status == 0 and "cones done" in text
+    status, text = stderr_on_a_terminal("--quiet")
+    assert status == 0 and "cones done" not in text

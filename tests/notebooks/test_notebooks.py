@@ -1,0 +1,108 @@
+"""The notebooks of ``notebooks/`` run, and their key numbers are the thesis' (section 5).
+
+Each notebook ends with a cell printing ``RESULTS {json}``; the numbers asserted here are the
+ones the thesis' figures show (or, where our choice of input differs, the ones the notebook
+states).  Needs the ``notebook`` extra (nbclient, ipykernel); under CI a missing extra fails.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from optional_packages import require_module
+
+NOTEBOOKS = Path(__file__).resolve().parents[2] / "notebooks"
+
+
+def _require(module: str):
+    return require_module(module, "pip install 'hyperfan[notebook]' or bash scripts/setup")
+
+
+@pytest.fixture(scope="module")
+def kernel():
+    """One Jupyter kernel for all the notebooks (starting one costs seconds); each notebook
+    begins with ``%reset -f`` so none sees another's variables."""
+    _require("nbformat")
+    _require("nbclient")
+    _require("matplotlib")
+    from jupyter_client.manager import KernelManager
+
+    manager = KernelManager(kernel_name="python3")
+    manager.start_kernel(cwd=str(NOTEBOOKS))
+    yield manager
+    manager.shutdown_kernel(now=True)
+
+
+def run_notebook(name: str, tmp_path: Path, kernel) -> dict:
+    import nbformat
+    from nbclient import NotebookClient
+
+    notebook = nbformat.read(NOTEBOOKS / name, as_version=4)
+    out = str(tmp_path).replace("\\", "/")
+    notebook.cells.insert(0, nbformat.v4.new_code_cell(f"%reset -f\nimport os\nos.environ['HYPERFAN_NOTEBOOK_OUT'] = {out!r}"))
+    NotebookClient(notebook, km=kernel, timeout=120, kernel_name="python3").execute()
+    for output in notebook.cells[-1].get("outputs", []):
+        for line in output.get("text", "").splitlines():
+            if line.startswith("RESULTS "):
+                return json.loads(line[len("RESULTS "):])
+    raise AssertionError(f"{name} printed no RESULTS line")
+
+
+def test_every_notebook_is_tested():
+    tested = {"00_tutorial.ipynb", "05_1_sphere.ipynb", "05_2_hexagonal_torus.ipynb", "05_3_higher_genus.ipynb",
+              "05_4_four_punctures.ipynb"}
+    assert {p.name for p in NOTEBOOKS.glob("*.ipynb")} == tested
+
+
+def test_tutorial(tmp_path, kernel):
+    r = run_notebook("00_tutorial.ipynb", tmp_path, kernel)
+    assert r["cones"] == 4 and r["f_vector"] == [6, 9, 4]
+    assert r["area_sum"] == "1" and r["polygons"] == 4 and r["triangles_drawn"] == 2
+    assert (tmp_path / "tutorial-fan.png").stat().st_size > 0
+
+
+def test_sphere_5_1(tmp_path, kernel):
+    r = run_notebook("05_1_sphere.ipynb", tmp_path, kernel)
+    assert r["cones"] == 4 and r["f_vector"] == [6, 9, 4]
+    assert r["facet_marks"] == ["1", "1", "1"]  # figure 6: every facet one flip
+    assert r["same_fan_for_all_lengths"] and r["triangulations"] == 4
+    assert r["polygons"] == 4
+    for figure in ("figure5.png", "figure6.png", "figure7.png"):
+        assert (tmp_path / figure).exists()
+
+
+def test_hexagonal_torus_5_2(tmp_path, kernel):
+    r = run_notebook("05_2_hexagonal_torus.ipynb", tmp_path, kernel)
+    assert r["standard_cones"] == 4 and r["standard_flips_per_facet"] == [3]
+    assert r["figure10_cones"] == 13 and r["figure10_f_vector"] == [14, 26, 13]
+    assert r["figure10_several"] == 7 and r["figure10_noncommuting"] == 4
+    assert r["figure10_trivial_cones"] == 2  # maximal cones with two triangulations
+    assert r["figure10_every_edge_same"] == [13]
+    assert r["figure10_polygons"] == 13 and r["figure10_marks_above_one"] > 0
+    assert r["figure12_cones"] == 82 and r["figure12_several"] == 0
+    assert r["empty_cone_dim"] == 0
+    assert r["same_facet_dims"] == [3] and r["different_facet_dims"] == [0]  # see the notebook: differs from the text
+
+
+def test_higher_genus_5_3(tmp_path, kernel):
+    r = run_notebook("05_3_higher_genus.ipynb", tmp_path, kernel)
+    assert r["genus3_standard_cones"] == 4 and r["genus3_flips_per_facet"] == [7]
+    assert r["genus3_one_perturbed_cones"] == 13  # the torus' perturbed fan
+    assert r["genus2_standard"] == [38, 42] and r["genus4_standard"] == [114, 158]
+    assert r["figure15_cones"] == 552 and r["figure15_several"] == 0
+    assert r["figure16_cones"] == 308 and r["figure16_several"] == 0
+    assert r["figure15_polygons"] == 552
+
+
+def test_four_punctures_5_4(tmp_path, kernel):
+    r = run_notebook("05_4_four_punctures.ipynb", tmp_path, kernel)
+    assert r["tetrahedron_cones"] == 47 and r["tetrahedron_f_vector"] == [42, 132, 138, 47]
+    assert r["tetrahedron_several"] == 0
+    assert r["tetrahedron_central_cube"] == [7, 8, 6]
+    assert r["tetrahedron_volume"] == "1" and r["tetrahedron_projection_symmetries"] == [6, 6, 6, 6]
+    assert r["torus_cones"] == 18 and r["torus_f_vector"] == [18, 52, 53, 18] and r["torus_several"] == 25
+    assert r["torus_projection_symmetries"] == [2, 2, 2, 2] and r["torus_projections_congruent"]
+    assert r["figure17_segments"] == 132
+    assert (tmp_path / "figure17.html").stat().st_size > 1_000_000  # plotly.js is inside
