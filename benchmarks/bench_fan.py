@@ -203,6 +203,7 @@ def run(args: argparse.Namespace) -> dict[str, object]:
                     "polymake_cpu_median": statistics.median(polymake_cpu) if polymake_cpu else None,
                     "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
                     "load_average": list(os.getloadavg()),
+                    "git_commit": info["git_commit"],
                     "speedup": polymake_median / hyperfan_median if polymake_median else None,
                     "cpu_speedup": statistics.median(polymake_cpu) / statistics.median(hyperfan_cpu) if polymake_cpu else None,
                 }
@@ -222,12 +223,13 @@ def markdown(report: dict) -> str:
     m = report["machine"]
     commands = report["command"] if isinstance(report["command"], list) else [report["command"]]
     dates = sorted({r.get("date", report["date"])[:16] for r in report["results"]})
+    commits = sorted({str(r.get("git_commit", m["git_commit"]))[:10] for r in report["results"]})
     lines = [
         "# `hyperfan fan` against polymake's `SECONDARY_FAN` (whole process)",
         "",
         f"Command{'s' if len(commands) > 1 else ''}: {', then '.join(f'`{c}`' for c in commands)}; "
         f"{', '.join(dates)} (UTC).  Machine: {m['cpu']}, {m['cores']} cores, "
-        f"Python {m['python']}, {m['polymake']}; commit {str(m['git_commit'])[:10]}"
+        f"Python {m['python']}, {m['polymake']}; commit{'s' if len(commits) > 1 else ''} {', '.join(commits)}"
         f"{' with modified files' if m['git_tracked_files_modified'] else ''}; load average "
         f"{m['load_average_start'][0]:.2f} at the start, {m['load_average_end'][0]:.2f} at the end.  "
         "Shared machine: medians of the runs (n = number of runs), noisy.",
@@ -280,7 +282,14 @@ def target_lines(report: dict) -> list[str]:
 def merged(old: dict, new: dict) -> dict:
     """``old`` with the surfaces of ``new`` replaced (each record keeps its own date and load)."""
     names = [r["name"] for r in new["results"]]
-    results = [r for r in old["results"] if r["name"] not in names] + new["results"]
+    kept = []
+    for r in old["results"]:
+        if r["name"] not in names:
+            r.setdefault("date", old["date"])
+            r.setdefault("load_average", old["machine"].get("load_average_end"))
+            r.setdefault("git_commit", old["machine"].get("git_commit"))
+            kept.append(r)
+    results = kept + new["results"]
     order = [s[0] for s in SURFACES]
     results.sort(key=lambda r: order.index(r["name"]) if r["name"] in order else len(order))
     commands = old["command"] if isinstance(old["command"], list) else [old["command"]]

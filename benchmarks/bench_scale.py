@@ -191,10 +191,15 @@ def main() -> int:
                 run = run_one(path, mode, args.timeout)
                 print(f"  {run}", file=sys.stderr, flush=True)
                 runs.append(run)
-            answers = {(r["maximal_cones"], r["f_vector"]) for r in runs if "maximal_cones" in r}
+            earlier = results["surfaces"].get(name, {}).get("runs", [])
+            answers = {(r["maximal_cones"], r["f_vector"]) for r in runs + earlier if "maximal_cones" in r}
             if len(answers) > 1:
                 raise SystemExit(f"{name}: the modes disagree: {answers}")
-            results["surfaces"][name] = {"description": description, "runs": runs}
+            # runs of other modes from an earlier sitting are kept (and say when they ran)
+            kept = [r for r in results["surfaces"].get(name, {}).get("runs", []) if r["mode"] not in modes]
+            for r in runs:
+                r["date"] = results["date"]
+            results["surfaces"][name] = {"description": description, "runs": kept + runs}
             output.parent.mkdir(parents=True, exist_ok=True)
             output.write_text(json.dumps(results, indent=1) + "\n")
             output.with_suffix(".md").write_text(markdown(results))

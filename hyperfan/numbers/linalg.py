@@ -115,3 +115,4 @@ class IntegerMatrix:
         if self._matrix is None:
             return []
         return [int(x) for x in (self._matrix * flint.fmpz_mat([[int(x)] for x in vector])).entries()]
+

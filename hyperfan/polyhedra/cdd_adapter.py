@@ -105,18 +105,20 @@ def polyhedron_inequalities(
 
 
 def linear_program(
-    constraints: Sequence[Sequence[int]], objective: Sequence[int], maximize: bool = True
+    constraints: Sequence[Sequence[int]], objective: Sequence[int], maximize: bool = True, criss_cross: bool = True
 ) -> tuple[str, Optional[object], Optional[list[object]]]:
     """Solve ``max (or min) c0 + c . x`` subject to ``b + A x >= 0`` exactly (cdd's GMP simplex).
 
     ``constraints`` are integer rows ``(b, a_1, ..., a_n)``, ``objective`` is ``(c0, c_1, ...,
     c_n)``.  Returns the status (``"optimal"``, ``"inconsistent"``, ``"unbounded"``, ...), the
     optimal value and an optimal point, both in the default backend's exact rationals (None
-    unless optimal).
+    unless optimal).  cdd's criss-cross method is the default: on the degenerate programs of
+    polytopality it was several times faster than its dual simplex.
     """
     array = [list(r) for r in constraints] + [list(objective)]
     program = cdd.gmp.linprog_from_array(array, obj_type=cdd.LPObjType.MAX if maximize else cdd.LPObjType.MIN)
-    cdd.gmp.linprog_solve(program)
+    solver = cdd.LPSolverType.CRISS_CROSS if criss_cross else cdd.LPSolverType.DUAL_SIMPLEX
+    cdd.gmp.linprog_solve(program, solver=solver)
     status = program.status.name.lower()
     if program.status != cdd.LPStatusType.OPTIMAL:
         return status, None, None

@@ -30,9 +30,9 @@ from functools import cached_property
 from typing import Callable, Optional
 
 from ..errors import InternalError
-from ..numbers import dot
-from ..numbers.linalg import rank
+from ..numbers.linalg import products
 from ..polyhedra.cone import Cone
+from ..polyhedra.face_lattice import cone_faces
 from ..surface.delaunay import PerturbedWeight, delaunay_with_forms, flip_to_delaunay
 from ..surface.triangulation import DecoratedTriangulation, half_edge_label
 from .triangulation_cone import TriangulationCone
@@ -123,10 +123,11 @@ class SurfaceFan:
         """Every non-zero cone of the fan, as a set of ray indices, with its dimension."""
         result: dict[frozenset[int], int] = {}
         for fc in self.maximal_cones:
-            for local in fc.cone.face_ray_sets:
-                face = frozenset(fc.ray_indices[i] for i in local)
-                if face not in result:
-                    result[face] = rank([self.rays[i] for i in face])
+            cone = fc.cone
+            dims, _covers = cone_faces(frozenset(range(len(cone.rays))), cone.dim, cone.facet_incidences, 0)
+            for local, dim in dims.items():
+                if dim:
+                    result.setdefault(frozenset(fc.ray_indices[i] for i in local), dim)
         return result
 
     @cached_property
@@ -278,11 +279,11 @@ def secondary_fan(
 def _check_neighbour(cone: Cone, facet: int, other: Cone) -> None:
     if not other.is_full_dimensional:
         raise InternalError("crossing a facet led to a triangulation whose cone is not full-dimensional")
-    normal = cone.facets[facet]
     facet_rays = [cone.rays[j] for j in cone.facet_incidences[facet]]
-    if not all(dot(a, r) >= 0 for r in facet_rays for a in other.facets):
+    if any(v < 0 for row in products(other.facets, facet_rays) for v in row):
         raise InternalError("the cone across a facet does not contain that facet")
-    if not all(dot(normal, r) <= 0 for r in other.rays) or all(dot(normal, r) == 0 for r in other.rays):
+    (side,) = products([cone.facets[facet]], other.rays)
+    if any(v > 0 for v in side) or not any(side):
         raise InternalError("the cone across a facet is not on the facet's far side")
 
 

@@ -13,7 +13,9 @@ from hyperfan.secondary.traversal import secondary_fan
 from hyperfan.surface.library import random_surface
 
 ROOT = Path(__file__).resolve().parents[2]
-RANDOM_SURFACES = [(0, 4, 1), (0, 4, 7), (1, 1, 3), (1, 2, 5), (0, 5, 11)]
+# (genus, punctures, seed, largest numerator and denominator of the random lengths): generic
+# lengths on five punctures make rays of ~90 bits and the exact LP slow, so those use 1..2
+RANDOM_SURFACES = [(0, 4, 1, 9, 4), (0, 4, 7, 9, 4), (1, 1, 3, 9, 4), (1, 2, 5, 9, 4), (1, 3, 2, 3, 2), (0, 5, 5, 2, 1)]
 
 
 def as_fan(surface_fan) -> Fan:
@@ -23,7 +25,10 @@ def as_fan(surface_fan) -> Fan:
 @pytest.fixture(scope="session")
 def surface_fans() -> list[Fan]:
     """Secondary fans of random decorated surfaces (genus, punctures, seed)."""
-    return [as_fan(secondary_fan(random_surface(g, n, seed))) for g, n, seed in RANDOM_SURFACES]
+    return [
+        as_fan(secondary_fan(random_surface(g, n, seed, max_numerator=num, max_denominator=den)))
+        for g, n, seed, num, den in RANDOM_SURFACES
+    ]
 
 
 @pytest.fixture(scope="session")

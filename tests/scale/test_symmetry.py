@@ -63,7 +63,7 @@ def test_cells_of_the_decomposition_cover_the_surface():
     assert len(kept) == 2 * (d.triangulation.num_edges - len(d.removed))
 
 
-@pytest.mark.parametrize("name", ["tetrahedron", "square torus", "sphere, 5 punctures", "hexagonal torus"])
+@pytest.mark.parametrize("name", ["tetrahedron", "tetrahedron, lengths 1..6", "square torus", "sphere, 5 punctures", "hexagonal torus"])
 def test_every_permutation_maps_the_fan_to_itself_and_moves_triangulations(name):
     surface = STANDARD[name][0]()
     fan = secondary_fan(surface)
@@ -71,10 +71,10 @@ def test_every_permutation_maps_the_fan_to_itself_and_moves_triangulations(name)
     group = isometry_group(surface)
     for sigma in group.permutations:
         assert {frozenset(act(sigma, r) for r in c) for c in cones} == cones
-    c = fan.maximal_cones[-1]
-    for sigma in group.generators():
-        moved = TriangulationCone(rename_punctures(c.triangulation, sigma)).cone
-        assert set(moved.rays) == {act(sigma, r) for r in c.cone.rays}
+    for c in fan.maximal_cones[:: max(1, len(fan.maximal_cones) // 5)]:
+        for sigma in group.generators():
+            moved = TriangulationCone(rename_punctures(c.triangulation, sigma)).cone
+            assert set(moved.rays) == {act(sigma, r) for r in c.cone.rays}
 
 
 @pytest.mark.parametrize("name", [n for n in STANDARD if "6 punctures" not in n] + ["random"])
