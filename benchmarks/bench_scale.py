@@ -18,7 +18,8 @@ Expected growth: all modes are linear in the number of maximal cones times the c
 cone.  The plain traversal crosses ``N - 1`` facets; reverse search crosses every interior
 facet once (about ``N * facets per cone / 2``, 2.5-4 times as many here), so serially it is
 that much slower, and 2 workers can at best halve that: on this 2-core machine ``--jobs 2`` is
-not faster than the plain traversal.  The orbit traversal crosses about ``N / |G|`` facets and
+not faster than the plain traversal (and with both cores taken by other jobs, as during the
+recorded runs, it is not faster than serial reverse search either; ``docs/scale.md``).  The orbit traversal crosses about ``N / |G|`` facets and
 then spends its time building the full fan (``|G|`` = 48 for the octahedron, 20 for the
 7-punctured bipyramid, 1 for the generic spheres).
 
@@ -27,7 +28,7 @@ each run is recorded; compare ratios within one run, never seconds across runs.
 
 Usage (from the repository root)::
 
-    python3 benchmarks/bench_scale.py                    # everything; about 30-60 minutes
+    python3 benchmarks/bench_scale.py                    # everything; 10-40 minutes, depending on the load
     python3 benchmarks/bench_scale.py --quick            # sphere6 and the generic 5-punctured sphere
     python3 benchmarks/bench_scale.py --surfaces sphere7 --modes symmetry,plain
 

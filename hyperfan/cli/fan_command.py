@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import argparse
+import os
 import shlex
 import sys
 import time
 
 from ..numbers import DEFAULT_BACKEND, available_backends
-from ..errors import InputError
+from ..errors import FormatError, InputError
 from ..secondary.fan_file import write_fan
 from ..secondary.traversal import secondary_fan
 from .fan_scale import add_scale_arguments, run_scale, uses_scale
@@ -57,7 +58,19 @@ class Progress:
             print("\r" + " " * 40 + "\r", end="", file=sys.stderr, flush=True)
 
 
+def check_writable(path: str | None) -> None:
+    """Refuse an output path that cannot be written, before any long computation."""
+    if path is None:
+        return
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise FormatError(f"cannot write {path}: the folder {folder} does not exist")
+    if not os.access(folder, os.W_OK):
+        raise FormatError(f"cannot write {path}: the folder {folder} is not writable")
+
+
 def run_fan(args: argparse.Namespace) -> int:
+    check_writable(args.output)
     surface = read_surface(args.surface)
     if surface.backend.name != args.arithmetic:
         surface = surface.with_backend(args.arithmetic)

@@ -1,8 +1,10 @@
 """``hyperfan SUBCOMMAND ...``: the entry point of the console script and ``python -m hyperfan``.
 
 Each subcommand lives in a module of this package with a function ``register(subparsers)``
-that adds its parser and sets ``func`` to a function ``(args) -> exit status``.  Exit
-statuses: 0 success, 1 a negative answer (not a fan, not polytopal), 2 bad input.
+that adds its parser and sets ``func`` to a function ``(args) -> exit status``; :data:`COMMANDS`
+names the module of each, and only the module of the command being run is imported (start-up
+time matters for a command-line tool).  Exit statuses: 0 success, 1 a negative answer (not a
+fan, not polytopal), 2 bad input.
 """
 
 from __future__ import annotations
@@ -15,23 +17,38 @@ from typing import Sequence
 from .. import __version__
 from ..errors import HyperfanError, InputError
 
-COMMAND_MODULES = ["surface_commands", "fan_command", "plot_commands", "interactive", "bench_command", "polyhedra_commands", "census_command", "planar_command"]
+COMMANDS = {
+    "fan": "fan_command",
+    "cone": "surface_commands",
+    "convert": "surface_commands",
+    "verify": "polyhedra_commands",
+    "polytopal": "polyhedra_commands",
+    "planar": "planar_command",
+    "plot": "plot_commands",
+    "draw": "plot_commands",
+    "interactive": "interactive",
+    "census": "census_command",
+    "bench": "bench_command",
+}
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The parser with every subcommand, or only ``command``'s when it is a known one."""
     parser = argparse.ArgumentParser(
         prog="hyperfan",
         description="Exact secondary fans of decorated punctured surfaces and planar point sets.",
     )
     parser.add_argument("--version", action="version", version=f"hyperfan {__version__}")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for name in COMMAND_MODULES:
+    modules = [COMMANDS[command]] if command in COMMANDS else list(dict.fromkeys(COMMANDS.values()))
+    for name in modules:
         importlib.import_module(f"{__package__}.{name}").register(subparsers)
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
+    parser = build_parser(next((a for a in argv if not a.startswith("-")), None))
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
         parser.print_help()

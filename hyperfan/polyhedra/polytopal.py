@@ -29,14 +29,8 @@ A fan whose support is not convex is not a normal fan; the result says so, with 
 
 The "mother of all examples" (Sage's ``RationalPolyhedralFan.is_polytopal``):
 
->>> from hyperfan.polyhedra.fan import Fan
->>> def mother(epsilon):
-...     rays = [(4 - epsilon, epsilon, 0), (0, 4 - epsilon, epsilon), (epsilon, 0, 4 - epsilon),
-...             (2, 1, 1), (1, 2, 1), (1, 1, 2), (-1, -1, -1)]
-...     cones = [(0, 1, 4), (0, 3, 4), (1, 2, 5), (1, 4, 5), (0, 2, 3), (2, 3, 5), (3, 4, 5),
-...              (6, 0, 1), (6, 1, 2), (6, 2, 0)]
-...     return Fan(rays, cones)
->>> polytopality(mother(0)).polytopal, polytopality(mother(Fraction(1, 2))).polytopal
+>>> from hyperfan.polyhedra.examples import mother_of_all_examples as mother
+>>> polytopality(mother(0)).polytopal, polytopality(mother("1/2")).polytopal
 (False, True)
 >>> result = polytopality(mother(0))
 >>> check_certificate(mother(0), result.certificate_data())
@@ -47,7 +41,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from fractions import Fraction  # noqa: F401  (used by the doctest)
 from typing import Any, Optional
 
 from ..errors import CertificateError, InternalError

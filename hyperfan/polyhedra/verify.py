@@ -71,6 +71,12 @@ fall back to checking pairs, pruned by a separating facet hyperplane (which redu
 pairs to a comparison of two faces); that costs about m^2/2 cheap tests.  With a support of
 dimension d, a valid fan is pure, so lower-dimensional cones are reported (as not maximal or
 as meeting a d-dimensional cone improperly).
+
+The verdict is always exact.  The witnesses: every violation found is reported, except that
+only the first 100 facets without a neighbour are diagnosed (a scan of all cones each: is
+it a gap, an overlap or an improper intersection?); the others are counted in one
+``more unmatched facets`` entry.  A fan checked against the wrong support has one such
+facet per boundary facet.
 """
 
 from __future__ import annotations

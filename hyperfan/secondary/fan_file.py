@@ -76,10 +76,13 @@ def write_fan(fan: SurfaceFan, path: str | Path, command: str | None = None) -> 
     """Write the fan file atomically (a temporary file renamed into place)."""
     path = Path(path)
     tmp = path.with_name(path.name + ".tmp")
-    with tmp.open("w") as handle:
-        json.dump(fan_to_data(fan, command), handle, separators=(",", ":"))
-        handle.write("\n")
-    tmp.replace(path)
+    try:
+        with tmp.open("w") as handle:
+            json.dump(fan_to_data(fan, command), handle, separators=(",", ":"))
+            handle.write("\n")
+        tmp.replace(path)
+    except OSError as error:
+        raise FormatError(f"cannot write {path}: {error.strerror}") from None
 
 
 def read_fan_data(path: str | Path) -> dict[str, Any]:

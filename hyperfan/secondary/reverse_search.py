@@ -70,6 +70,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Any, Callable, Iterable, Optional, Sequence
 
 from ..errors import InternalError
@@ -357,7 +358,7 @@ class FaceCounter:
         faces = record_faces(record)
         whole = len(record.rays)
         dims = [self.ambient_dim if len(face) == whole else None for face in faces]
-        images = [record.rays] if not group else [[_act(sigma, r) for r in record.rays] for sigma in group]
+        images = [record.rays] if not group else [[act(sigma, r) for r in record.rays] for sigma in group]
         seen_cones = set()
         for rays in images:
             if tuple(sorted(rays)) in seen_cones:
@@ -379,11 +380,18 @@ class FaceCounter:
         return tuple(counts)
 
 
-def _act(sigma: Sequence[int], vector: Sequence[int]) -> IntVector:
-    out = [0] * len(vector)
-    for v, x in enumerate(vector):
-        out[sigma[v]] = x
+@lru_cache(maxsize=4096)
+def _inverse(sigma: tuple[int, ...]) -> tuple[int, ...]:
+    out = [0] * len(sigma)
+    for v, w in enumerate(sigma):
+        out[w] = v
     return tuple(out)
+
+
+def act(sigma: tuple[int, ...], vector: Sequence[int]) -> IntVector:
+    """``(sigma . x)_{sigma(v)} = x_v``: how a permutation of the punctures moves weights and
+    rays (:mod:`hyperfan.secondary.symmetry`)."""
+    return tuple([vector[v] for v in _inverse(tuple(sigma))])
 
 
 def _triangulation_of(data: dict[str, Any] | DecoratedTriangulation, backend: Any) -> DecoratedTriangulation:

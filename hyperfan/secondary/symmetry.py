@@ -64,7 +64,6 @@ import json
 import time
 from collections import deque
 from dataclasses import dataclass, field
-from functools import lru_cache
 from pathlib import Path
 from typing import Any, Callable, Iterable, Optional, Sequence
 
@@ -74,7 +73,7 @@ from ..surface.delaunay import PerturbedWeight, edge_forms, flip_to_delaunay
 from ..surface.formats import from_data, to_data
 from ..surface.triangulation import DecoratedTriangulation
 from .checkpoint import atomic_write_text
-from .reverse_search import ConeRecord, assemble_fan
+from .reverse_search import ConeRecord, act, assemble_fan
 from .traversal import SurfaceFan, _check_neighbour, epstein_penner_cells, first_maximal_cone
 from .triangulation_cone import TriangulationCone
 
@@ -399,20 +398,6 @@ def brute_force_isometries(surface: DecoratedTriangulation) -> int:
 
 
 # -- the orbit traversal -----------------------------------------------------------------------
-
-
-@lru_cache(maxsize=4096)
-def _inverse(sigma: Permutation) -> Permutation:
-    out = [0] * len(sigma)
-    for v, w in enumerate(sigma):
-        out[w] = v
-    return tuple(out)
-
-
-def act(sigma: Permutation, vector: Sequence[int]) -> tuple[int, ...]:
-    """``(sigma . x)_{sigma(v)} = x_v``: how a puncture permutation moves weights and rays."""
-    inverse = _inverse(sigma)
-    return tuple([vector[v] for v in inverse])
 
 
 def orbit_key(rays: Iterable[tuple[int, ...]], group: Sequence[Permutation]) -> tuple:

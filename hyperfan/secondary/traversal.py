@@ -46,7 +46,8 @@ IntVector = tuple[int, ...]
 class FanFacet:
     """A facet of a maximal cone: its rays (global indices), inner normal, the cone across it
     (``None`` in the orthant's boundary), the edges weakly Delaunay on it (the thesis' flips)
-    and the flips the perturbed flip algorithm made to cross it."""
+    and the flips the perturbed flip algorithm made to cross it from this cone (empty when it
+    was crossed from the other side: those flips need not lead across from here)."""
 
     rays: frozenset[int]
     normal: IntVector
@@ -219,7 +220,6 @@ def secondary_fan(
     ray_lists: list[tuple[int, ...]] = []
     index_of: dict[tuple, int] = {}
     owners: dict[frozenset[int], list[int]] = {}  # facet (global ray set) -> known cones having it
-    crossings: dict[frozenset[int], tuple[int, ...]] = {}
     queue: deque[int] = deque()
 
     def discover(tc: TriangulationCone) -> int:
@@ -251,10 +251,12 @@ def secondary_fan(
                 continue
             others = [c for c in owners[rays] if c != current]
             if others and not cross_every_facet:
-                records.append(FanFacet(rays, normal, others[0], weak, crossings.get(rays, ())))
+                records.append(FanFacet(rays, normal, others[0], weak))  # crossed from the other side
                 continue
             point = cone.facet_interior_point(i)
-            crossed, flips, forms = delaunay_with_forms(tc.triangulation, PerturbedWeight(point, tuple(-x for x in normal)))
+            crossed, flips, forms = delaunay_with_forms(
+                tc.triangulation, PerturbedWeight(point, tuple(-x for x in normal)), forms=tc.forms
+            )
             other = TriangulationCone(crossed, forms)
             _check_neighbour(cone, i, other.cone)
             key = other.cone.key
@@ -268,7 +270,6 @@ def secondary_fan(
                 neighbour = discover(other)
                 if current not in owners[rays]:
                     raise InternalError("the cone across a facet does not have that facet as a facet")
-            crossings.setdefault(rays, tuple(flips))
             records.append(FanFacet(rays, normal, neighbour, weak, tuple(flips)))
         facets.append(records)
         if progress is not None:

@@ -186,9 +186,10 @@ class _CornersOnDemand:
 
 
 def delaunay_with_forms(
-    t: DecoratedTriangulation, weight: Weight, max_flips: int = 100_000
+    t: DecoratedTriangulation, weight: Weight, max_flips: int = 100_000, forms: Sequence[Form] | None = None
 ) -> tuple[DecoratedTriangulation, list[int], tuple[Form, ...]]:
-    """:func:`flip_to_delaunay`, also returning the edge forms of the result.
+    """:func:`flip_to_delaunay`, also returning the edge forms of the result (``forms``: those
+    of ``t``, if the caller has them).
 
     After a flip of ``e`` in the square ``a, b, c, d`` only the forms of ``e, a, b, c, d`` change
     (the others see the same two triangles), so only those are recomputed.
@@ -196,7 +197,7 @@ def delaunay_with_forms(
     weight = _check_weight(t, weight)
     flips: list[int] = []
     current = t
-    forms = list(edge_forms(t))
+    forms = list(edge_forms(t) if forms is None else forms)
     signs = [sign_at(f, weight) for f in forms]
     while True:
         bad = next((e for e, s in enumerate(signs) if s < 0), None)

@@ -155,11 +155,6 @@ def test_usage_errors_exit_2():
     assert run("fan", str(EXAMPLES / "tetrahedron.json"), "--no-such-option").returncode == 2
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="bug: -o into a missing directory raises FileNotFoundError from write_fan (traceback, exit 1) "
-    "after the whole fan was computed; expected exit 2 and a message",
-)
 def test_unwritable_output_exits_2(tmp_path):
     done = run("fan", str(EXAMPLES / "thrice_punctured_sphere.json"), "-o", str(tmp_path / "missing" / "fan.json"))
     assert done.returncode == 2

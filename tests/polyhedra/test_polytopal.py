@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 
 from hyperfan.errors import CertificateError
+from hyperfan.polyhedra.examples import mother_of_all_examples as mother
 from hyperfan.polyhedra.fan import Fan
 from hyperfan.polyhedra.fan_formats import read_fan
 from hyperfan.polyhedra.polytopal import check_certificate, polytopality
@@ -17,12 +18,6 @@ from hyperfan.polyhedra.polytopal import check_certificate, polytopality
 PEERS = Path(__file__).resolve().parents[3] / "shared" / "peers" / "planar"
 
 
-def mother(epsilon=0) -> Fan:
-    """Sage's RationalPolyhedralFan.is_polytopal docstring (DLRS 2010, section 7.1.1)."""
-    e = Fraction(epsilon)
-    rays = [(4 - e, e, 0), (0, 4 - e, e), (e, 0, 4 - e), (2, 1, 1), (1, 2, 1), (1, 1, 2), (-1, -1, -1)]
-    cones = [(0, 1, 4), (0, 3, 4), (1, 2, 5), (1, 4, 5), (0, 2, 3), (2, 3, 5), (3, 4, 5), (6, 0, 1), (6, 1, 2), (6, 2, 0)]
-    return Fan(rays, cones)
 
 
 def roundtrip(data):
@@ -101,14 +96,6 @@ def test_simple_fans():
     result = polytopality(orthant)
     assert result.polytopal and len(result.certificate_data()["polyhedron"]["recession_rays"]) == 3
     assert check_certificate(orthant, roundtrip(result.certificate_data()), exhaustive=True).startswith("polytopal")
-
-
-def test_a_complete_non_polytopal_fan_that_is_not_simplicial():
-    # the mother's fan with two of its triangles merged into a quadrilateral cone stays non-polytopal
-    fan = mother(0)
-    cones = [sorted(c) for c in fan.cone_rays]
-    result = polytopality(Fan(fan.rays, cones))
-    assert not result.polytopal
 
 
 def test_every_random_surface_fan_is_polytopal_with_a_checked_certificate(surface_fans):

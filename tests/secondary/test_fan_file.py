@@ -167,11 +167,6 @@ def test_recorded_flips_cross_their_facet(written):
     assert crossed // 2 >= len(data["cones"]) - 1
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="bug: a facet that was not crossed from this side records the other side's flip sequence "
-    "(traversal.py, crossings.get(rays, ())); docs/formats.md says flips are from this cone, empty otherwise",
-)
 def test_recorded_flips_are_from_this_side():
     """docs/formats.md: ``flips`` are the edges flipped to cross the facet *from this cone*,
     empty if it was crossed from the other side.  On the perturbed hexagonal torus the flips

@@ -1,0 +1,55 @@
+"""Cone extensions: intersection, is_face_of, face lattices (with lineality), containment."""
+
+from __future__ import annotations
+
+from itertools import product
+
+import pytest
+
+from hyperfan.errors import InputError
+from hyperfan.polyhedra.cone import Cone
+
+CUBE = Cone.from_rays([(x, y, z, 1) for x, y, z in product((-1, 1), repeat=3)])
+
+
+def test_face_lattice_of_the_cone_over_a_cube():
+    lattice = CUBE.face_lattice
+    assert lattice.f_vector == (1, 8, 12, 6, 1)
+    top = len(lattice) - 1
+    assert len(lattice.covers[top]) == 6 and all(len(lattice.covers[i]) == 4 for i in lattice.covers[top])
+    for i, below in enumerate(lattice.covers):
+        for j in below:
+            assert lattice.faces[j] < lattice.faces[i] and lattice.dims[j] == lattice.dims[i] - 1
+    assert lattice.faces[0] == frozenset() and lattice.covered_by(0) == tuple(range(1, 9))
+    for face in lattice.faces:
+        assert CUBE.face_cone(face).is_face_of(CUBE)
+
+
+def test_face_lattice_with_a_lineality_space():
+    wedge = Cone.from_rays([(1, 0, 0), (0, 1, 0)], lineality=[(0, 0, 1)])
+    lattice = wedge.face_lattice
+    assert lattice.dims == (1, 2, 2, 3) and lattice.f_vector == (1, 2, 1)
+    line = Cone.from_rays([], lineality=[(1, 1)])
+    assert line.face_lattice.faces == (frozenset(),) and line.face_lattice.dims == (1,)
+
+
+def test_intersection_and_faces():
+    octant = Cone.orthant(3)
+    other = Cone.from_rays([(2, -1, 0), (1, 1, 0), (0, 0, -1)])
+    meet = octant.intersection(other)
+    assert meet == Cone.from_rays([(1, 0, 0), (1, 1, 0)])
+    assert not meet.is_face_of(octant) and not meet.is_face_of(other)
+    assert Cone.from_rays([(1, 0, 0), (0, 1, 0)]).is_face_of(octant)
+    assert Cone.from_rays([], ambient_dim=3).is_face_of(octant)
+    assert octant.is_face_of(octant) and not octant.is_face_of(Cone.from_rays([(1, 0, 0)]))
+    with pytest.raises(InputError):
+        octant.intersection(Cone.orthant(2))
+
+
+def test_containment_of_points_and_cones():
+    assert CUBE.contains((0, 0, 0, 1)) and CUBE.relative_interior_contains((0, 0, 0, 1))
+    assert CUBE.contains((1, 1, 1, 1)) and not CUBE.relative_interior_contains((1, 1, 1, 1))
+    assert CUBE.contains(CUBE.face_cone(CUBE.face_lattice.faces[-2]))
+    assert sorted(CUBE.rays[i] for i in CUBE.face_containing((1, 1, 1, 1))) == [(1, 1, 1, 1)]
+    with pytest.raises(InputError):
+        CUBE.face_containing((2, 0, 0, 1))
