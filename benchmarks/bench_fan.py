@@ -55,6 +55,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from hyperfan.bench.report import cpu_model
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "benchmarks" / "results"
@@ -110,14 +111,7 @@ def parse_polymake(output: str) -> tuple[int, list[int]]:
 
 
 def machine_info() -> dict[str, object]:
-    cpu = platform.processor()
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
+    cpu = cpu_model()
 
     def output(command: list[str]) -> str | None:
         try:

@@ -33,7 +33,7 @@ from ..numbers import get_backend
 from ..secondary.traversal import secondary_fan
 from .workloads import PTOLEMY_LENGTHS, Workload, flip_bit_series
 
-__all__ = ["run_report", "fan_shares", "machine_info", "write_report", "format_table", "format_markdown", "load_report"]
+__all__ = ["run_report", "fan_shares", "cpu_model", "machine_info", "write_report", "format_table", "format_markdown", "load_report"]
 
 REFERENCE = "flint"
 
@@ -205,15 +205,19 @@ def _version(module: str) -> str | None:
         return None
 
 
-def machine_info() -> dict[str, Any]:
-    cpu = platform.processor()
+def cpu_model() -> str:
+    """The processor's name (from /proc/cpuinfo where there is one)."""
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
             if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
+                return line.split(":", 1)[1].strip()
     except OSError:
         pass
+    return platform.processor()
+
+
+def machine_info() -> dict[str, Any]:
+    cpu = cpu_model()
     try:
         commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, timeout=10).stdout.strip() or None
     except (OSError, subprocess.TimeoutExpired):
