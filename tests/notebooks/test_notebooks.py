@@ -93,6 +93,8 @@ def test_higher_genus_5_3(tmp_path, kernel):
     assert r["genus2_standard"] == [38, 42] and r["genus4_standard"] == [114, 158]
     assert r["figure15_cones"] == 552 and r["figure15_several"] == 0
     assert r["figure16_cones"] == 308 and r["figure16_several"] == 0
+    assert r["figure16_genus4_several"] == 0  # thesis: "the same pattern" works for genus four
+    assert r["figure16_genus4_cones"] == 1142
     assert r["figure15_polygons"] == 552
 
 
