@@ -11,8 +11,9 @@ and 1494 maximal cones, support the orthant) and planar secondary fans from gfan
 3-dimensional lineality space).  hyperfan: ``hyperfan verify FAN`` and ``hyperfan polytopal
 FAN``.  polymake 4.6: ``check_fan(RAYS, MAXIMAL_CONES)`` and ``PSEUDO_REGULAR`` (orthant fans)
 or ``REGULAR`` (complete fans) on our polymake file, each in its own ``polymake --script``
-process.  A polymake run that exceeds ``--polymake-timeout`` is recorded as a lower bound and
-not repeated.  Results go to ``benchmarks/results/polyhedra.json``.
+process.  A polymake run that exceeds ``--polymake-timeout`` is recorded as a lower bound, one
+that fails (polymake's ``std::bad_alloc`` on the 1494-cone fan) with its error; neither is
+repeated.  Results go to ``benchmarks/results/polyhedra.json``.
 
 Expected growth: verify is about linear in the number of cones (facet matching plus one
 point test, see ``hyperfan/polyhedra/verify.py``); polytopal is one exact LP whose size is
@@ -39,23 +40,28 @@ from hyperfan.polyhedra.fan_formats import read_fan, write_fan  # noqa: E402
 PEERS = ROOT.parent / "shared" / "peers" / "planar"
 
 
-def timed(command: list[str], timeout: float, stdin: str | None = None) -> tuple[float, int | None, str]:
+def timed(command: list[str], timeout: float) -> tuple[float, int | None, str, str]:
     started = time.perf_counter()
     try:
-        done = subprocess.run(command, input=stdin, capture_output=True, text=True, timeout=timeout)
+        done = subprocess.run(command, capture_output=True, text=True, timeout=timeout)
     except subprocess.TimeoutExpired:
-        return timeout, None, ""
-    return time.perf_counter() - started, done.returncode, done.stdout
+        return timeout, None, "", ""
+    return time.perf_counter() - started, done.returncode, done.stdout, done.stderr
 
 
-def median_of(command: list[str], repeats: int, timeout: float) -> dict:
+def median_of(command: list[str], repeats: int, timeout: float, failing: int = 2) -> dict:
+    """Median wall time of ``repeats`` runs; a timeout or a failure (exit status ``failing``
+    or more, e.g. polymake's std::bad_alloc) is recorded once and not repeated."""
     times, status, out = [], None, ""
     for _ in range(repeats):
-        seconds, status, out = timed(command, timeout)
-        times.append(seconds)
+        seconds, status, out, err = timed(command, timeout)
         if status is None:
             return {"seconds": None, "at_least": timeout, "runs": 1}
-    return {"seconds": round(statistics.median(times), 3), "runs": repeats, "exit": status, "output": out.strip().splitlines()[-1:] }
+        if status >= failing or (command[0] == "polymake" and status != 0):
+            lines = [line for line in err.strip().splitlines() if "ERROR" in line or "WARNING" in line] or err.strip().splitlines()[-1:]
+            return {"seconds": None, "failed_after": round(seconds, 3), "exit": status, "error": lines[-2:], "runs": 1}
+        times.append(seconds)
+    return {"seconds": round(statistics.median(times), 3), "runs": repeats, "exit": status, "output": out.strip().splitlines()[-1:]}
 
 
 def make_fans(work: Path, quick: bool) -> dict[str, tuple[Path, str]]:
@@ -111,8 +117,12 @@ def main() -> None:
                 row[f"polymake_{what}"] = median_of(command, args.repeats, args.polymake_timeout)
             for ours, theirs in (("hyperfan_verify", "polymake_check_fan"), ("hyperfan_polytopal", f"polymake_{regular}")):
                 mine, other = row[ours]["seconds"], row[theirs]
-                bound = other["seconds"] if other["seconds"] is not None else other["at_least"]
-                row[f"ratio_{theirs}_over_{ours}"] = (">=" if other["seconds"] is None else "") + f"{bound / mine:.1f}"
+                if other["seconds"] is not None:
+                    row[f"ratio_{theirs}_over_{ours}"] = f"{other['seconds'] / mine:.1f}"
+                elif "at_least" in other:
+                    row[f"ratio_{theirs}_over_{ours}"] = f">={other['at_least'] / mine:.1f}"
+                else:
+                    row[f"ratio_{theirs}_over_{ours}"] = "polymake failed"
             print(json.dumps(row), flush=True)
             results.append(row)
     output = Path(args.output)

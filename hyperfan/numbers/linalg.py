@@ -68,7 +68,7 @@ def project_orthogonally(
     orthogonal complement of ``subspace`` (given by a basis).  Zero projections stay zero.
     """
     if not subspace:
-        return [tuple(int(x) for x in v) for v in vectors]
+        return [primitive_integer_vector(v) for v in vectors]
     basis = flint.fmpq_mat([list(b) for b in subspace])  # k x n
     gram_inverse = (basis * basis.transpose()).inv()  # k x k
     result = []
