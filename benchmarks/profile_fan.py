@@ -37,8 +37,8 @@ PHASES = [
     ("neighbour checks (_check_neighbour)", "secondary/traversal.py", "_check_neighbour"),
     ("weakly Delaunay edges per facet", "secondary/triangulation_cone.py", "weakly_delaunay_on_facet"),
     ("canonical numbering (_canonical_fan)", "secondary/traversal.py", "_canonical_fan"),
-    ("f-vector (SurfaceFan.faces: face lattices and ranks)", "secondary/traversal.py", "faces"),
-    ("face lattice of one cone (Cone.face_ray_sets)", "polyhedra/cone.py", "face_ray_sets"),
+    ("f-vector (SurfaceFan.faces: face lattices of the cones)", "secondary/traversal.py", "faces"),
+    ("face lattice of one cone (face_lattice.cone_faces)", "polyhedra/face_lattice.py", "cone_faces"),
     ("exact ranks (linalg.rank)", "numbers/linalg.py", "rank"),
 ]
 

@@ -9,7 +9,7 @@ import sys
 import time
 
 from ..numbers import DEFAULT_BACKEND, available_backends
-from ..errors import FormatError, InputError
+from ..errors import FormatError
 from ..secondary.fan_file import write_fan
 from ..secondary.traversal import secondary_fan
 from .fan_scale import add_scale_arguments, run_scale, uses_scale

@@ -8,7 +8,8 @@ set of inequalities tight on it as a bit mask:
 
 1. choose ``d`` linearly independent inequalities; their cone is simplicial, its rays are
    the kernels of ``d - 1`` of them;
-2. add the other inequalities one by one (Motzkin et al.): rays on the wrong side go,
+2. add the other inequalities one by one with the Motzkin step of
+   :func:`hyperfan.polyhedra.double_description.add_inequality`: rays on the wrong side go,
    each pair of adjacent rays on opposite sides gives a new ray on the hyperplane.
    Adjacency is the combinatorial test: no third ray is tight on every inequality that
    both are tight on (Fukuda and Prodon, Proposition 7).
@@ -30,6 +31,7 @@ import math
 from typing import Sequence
 
 from ..errors import InternalError
+from ..polyhedra.double_description import add_inequality
 
 __all__ = ["pointed_cone_rays"]
 
@@ -93,45 +95,14 @@ def pointed_cone_rays(rows: Sequence[IntVector], dim: int) -> tuple[list[IntVect
     if len(basis) < dim:
         raise InternalError("double description: the inequalities do not define a pointed full-dimensional cone")
     rays = _simplicial_rays([rows[j] for j in basis])
-    # tight masks over all rows seen so far (only the basis rows at first)
-    seen = 0
-    for j in basis:
-        seen |= 1 << j
-    masks = []
+    masks = []  # tight masks over the rows added so far (only the basis rows at first)
     for ray in rays:
         mask = 0
         for j in basis:
             if not sum(a * b for a, b in zip(rows[j], ray)):
                 mask |= 1 << j
         masks.append(mask)
-    in_basis = set(basis)
     for index, row in enumerate(rows):
-        if index in in_basis:
-            continue
-        values = [sum(a * b for a, b in zip(row, ray)) for ray in rays]
-        if all(v >= 0 for v in values):
-            bit = 1 << index
-            masks = [m | bit if not v else m for m, v in zip(masks, values)]
-            continue
-        positive = [k for k, v in enumerate(values) if v > 0]
-        negative = [k for k, v in enumerate(values) if v < 0]
-        new_rays: list[IntVector] = []
-        new_masks: list[int] = []
-        threshold = dim - 2
-        for p in positive:
-            for q in negative:
-                common = masks[p] & masks[q]
-                if bin(common).count("1") < threshold:
-                    continue
-                if any(k != p and k != q and masks[k] & common == common for k in range(len(rays))):
-                    continue
-                vp, vq = values[p], values[q]
-                new_rays.append(_primitive([vp * y - vq * x for x, y in zip(rays[p], rays[q])]))
-                new_masks.append(common)
-        bit = 1 << index
-        kept_rays = [r for r, v in zip(rays, values) if v >= 0]
-        kept_masks = [m | bit if not v else m for m, v in zip(masks, values) if v >= 0]
-        rays = kept_rays + new_rays
-        masks = kept_masks + [m | bit for m in new_masks]
-        seen |= bit
+        if index not in basis:
+            rays, masks = add_inequality(rays, masks, row, 1 << index, dim)
     return rays, masks

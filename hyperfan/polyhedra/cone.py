@@ -175,30 +175,6 @@ class Cone:
         candidates = [*self._candidates, normal, tuple(-x for x in normal)]
         return Cone([self.rays[i] for i in ray_indices], self.lineality, candidates, self.ambient_dim)
 
-    @cached_property
-    def face_ray_sets(self) -> tuple[frozenset[int], ...]:
-        """Every non-empty face as the set of indices of its rays, the cone itself first.
-
-        Faces are the intersections of facets (plus the cone); for a pointed cone a face is
-        determined by its rays and the minimal face ``{0}`` is the empty set, left out here
-        together with the lineality space (the empty set again for non-pointed cones).
-        Cost: about (number of faces) x (number of facets) set intersections.
-        """
-        whole = frozenset(range(len(self.rays)))
-        faces = {whole}
-        frontier = [whole]
-        incidences = self.facet_incidences
-        while frontier:
-            new = []
-            for face in frontier:
-                for facet in incidences:
-                    meet = face & facet
-                    if meet and meet != face and meet not in faces:
-                        faces.add(meet)
-                        new.append(meet)
-            frontier = new
-        return tuple(sorted(faces, key=lambda f: (-len(f), sorted(f))))
-
     @property
     def is_full_dimensional(self) -> bool:
         return self.dim == self.ambient_dim

@@ -27,7 +27,7 @@ from typing import Sequence
 
 IntVector = tuple[int, ...]
 
-__all__ = ["extreme_rays_in_orthant"]
+__all__ = ["extreme_rays_in_orthant", "add_inequality"]
 
 
 def extreme_rays_in_orthant(forms: Sequence[IntVector], ambient_dim: int) -> list[IntVector]:
@@ -43,37 +43,43 @@ def extreme_rays_in_orthant(forms: Sequence[IntVector], ambient_dim: int) -> lis
     everything = (1 << n) - 1
     zero_sets = [everything ^ (1 << i) for i in range(n)]
     for k, form in enumerate(forms):
-        bit = 1 << (n + k)
-        values = [sum(map(mul, form, r)) for r in rays]
-        negative = [i for i, v in enumerate(values) if v < 0]
-        if not negative:
-            zero_sets = [z | bit if values[i] == 0 else z for i, z in enumerate(zero_sets)]
-            continue
-        positive = [i for i, v in enumerate(values) if v > 0]
-        new_rays, new_zero_sets = [], []
-        for i, v in enumerate(values):
-            if v >= 0:
-                new_rays.append(rays[i])
-                new_zero_sets.append(zero_sets[i] | bit if v == 0 else zero_sets[i])
-        for i in positive:
-            zi, vi, ri = zero_sets[i], values[i], rays[i]
-            for j in negative:
-                common = zi & zero_sets[j]
-                # a 2-face is cut out by at least n - 2 tight constraints: a cheap necessary test
-                if common.bit_count() < n - 2:
-                    continue
-                on_face = 0  # rays tight wherever both are; i and j themselves count
-                for z in zero_sets:
-                    if z & common == common:
-                        on_face += 1
-                        if on_face > 2:
-                            break
-                if on_face > 2:
-                    continue  # not adjacent: a third ray lies on their smallest common face
-                vj, rj = values[j], rays[j]
-                combined = [vi * b - vj * a for a, b in zip(ri, rj)]
-                g = math.gcd(*combined)
-                new_rays.append(tuple(x // g for x in combined) if g > 1 else tuple(combined))
-                new_zero_sets.append(common | bit)
-        rays, zero_sets = new_rays, new_zero_sets
+        rays, zero_sets = add_inequality(rays, zero_sets, form, 1 << (n + k), n)
     return rays
+
+
+def add_inequality(
+    rays: list[IntVector], zero_sets: list[int], form: Sequence[int], bit: int, dim: int
+) -> tuple[list[IntVector], list[int]]:
+    """One Motzkin step: the extreme rays and zero sets of the cone cut by ``form . x >= 0``,
+    from those of a pointed cone in R^dim; ``bit`` marks ``form`` in the zero sets."""
+    values = [sum(map(mul, form, r)) for r in rays]
+    negative = [i for i, v in enumerate(values) if v < 0]
+    if not negative:
+        return rays, [z | bit if values[i] == 0 else z for i, z in enumerate(zero_sets)]
+    positive = [i for i, v in enumerate(values) if v > 0]
+    new_rays, new_zero_sets = [], []
+    for i, v in enumerate(values):
+        if v >= 0:
+            new_rays.append(rays[i])
+            new_zero_sets.append(zero_sets[i] | bit if v == 0 else zero_sets[i])
+    for i in positive:
+        zi, vi, ri = zero_sets[i], values[i], rays[i]
+        for j in negative:
+            common = zi & zero_sets[j]
+            # a 2-face is cut out by at least dim - 2 tight constraints: a cheap necessary test
+            if common.bit_count() < dim - 2:
+                continue
+            on_face = 0  # rays tight wherever both are; i and j themselves count
+            for z in zero_sets:
+                if z & common == common:
+                    on_face += 1
+                    if on_face > 2:
+                        break
+            if on_face > 2:
+                continue  # not adjacent: a third ray lies on their smallest common face
+            vj, rj = values[j], rays[j]
+            combined = [vi * b - vj * a for a, b in zip(ri, rj)]
+            g = math.gcd(*combined)
+            new_rays.append(tuple(x // g for x in combined) if g > 1 else tuple(combined))
+            new_zero_sets.append(common | bit)
+    return new_rays, new_zero_sets
