@@ -245,9 +245,13 @@ def primitive_integer_vector(vector: Iterable[Any]) -> tuple[int, ...]:
     >>> primitive_integer_vector([Fraction(1, 2), Fraction(-3, 4), 0])
     (2, -3, 0)
     """
-    pairs = [_numerator_denominator(x) for x in vector]
-    lcm = math.lcm(*(d for _, d in pairs)) if pairs else 1
-    ints = [n * (lcm // d) for n, d in pairs]
+    entries = tuple(vector)
+    if all(type(x) is int for x in entries):
+        ints: Sequence[int] = entries
+    else:
+        pairs = [_numerator_denominator(x) for x in entries]
+        lcm = math.lcm(*(d for _, d in pairs)) if pairs else 1
+        ints = [n * (lcm // d) for n, d in pairs]
     g = math.gcd(*ints) if ints else 0
     if g <= 1:
         return tuple(ints)

@@ -48,6 +48,7 @@ from ..errors import InternalError
 from ..numbers.linalg import project_orthogonally, rank
 from ..polyhedra import cdd_adapter
 from ..polyhedra.cone import Cone
+from ..polyhedra.face_lattice import fan_faces
 from .double_description import pointed_cone_rays
 from .lower_hull import PerturbedHeights, lower_hull_triangulation
 from .points import PointConfiguration
@@ -204,35 +205,10 @@ class PlanarFan:
     @cached_property
     def faces(self) -> dict[frozenset[int], int]:
         """Every cone of the fan other than the lineality space, as a set of ray indices,
-        with its dimension modulo the lineality space.
-
-        Top down, each face once: the facets of a face ``G`` of a maximal cone ``C`` are the
-        maximal sets among ``G & F`` (``F`` a facet of ``C``) other than ``G``, whichever
-        maximal cone containing ``G`` is used.  Cost: (number of faces of the fan) x (facets
-        of a maximal cone) intersections of bit masks.
-        """
+        with its dimension modulo the lineality space (each face once: :func:`fan_faces`)."""
+        dim = self.ambient_dim - 3
         with paused_garbage_collector():
-            return self._faces()
-
-    def _faces(self) -> dict[frozenset[int], int]:
-        facet_masks = [[sum(1 << i for i in f.rays) for f in c.facets] for c in self.maximal_cones]
-        level = {sum(1 << i for i in c.ray_indices): k for k, c in enumerate(self.maximal_cones) if c.ray_indices}
-        dims: dict[int, int] = {}
-        for dim in range(self.ambient_dim - 3, 0, -1):
-            following: dict[int, int] = {}
-            for face, host in level.items():
-                dims[face] = dim
-                if dim == 1:
-                    continue
-                candidates = sorted({face & f for f in facet_masks[host]} - {face}, key=lambda m: -m.bit_count())
-                below: list[int] = []
-                for c in candidates:
-                    if not any(c & b == c for b in below):
-                        below.append(c)
-                for c in below:
-                    following.setdefault(c, host)
-            level = following
-        return {frozenset(i for i in range(m.bit_length()) if m >> i & 1): d for m, d in dims.items()}
+            return fan_faces(((c.ray_indices, dim, [f.rays for f in c.facets]) for c in self.maximal_cones), 0, lowest=1)[0]
 
     @cached_property
     def f_vector(self) -> tuple[int, ...]:

@@ -30,7 +30,7 @@ from ..errors import InputError
 from ..numbers import dot, primitive_integer_vector
 from ..numbers.linalg import canonical_basis, kernel, products, project_orthogonally, rank
 from . import cdd_adapter
-from .double_description import extreme_rays_in_orthant
+from .double_description import orthant_double_description
 
 IntVector = tuple[int, ...]
 
@@ -60,6 +60,7 @@ class Cone:
         "rays",
         "lineality",
         "_candidates",
+        "_candidate_masks",
         "__dict__",
     )
 
@@ -71,6 +72,7 @@ class Cone:
         projected = project_orthogonally(rays, self.lineality)
         self.rays: tuple[IntVector, ...] = tuple(sorted({r for r in projected if any(r)}))
         self._candidates = tuple(candidates)
+        self._candidate_masks: tuple[int, ...] | None = None  # rays where each candidate vanishes, when known
 
     # -- construction -------------------------------------------------------------------
 
@@ -116,10 +118,43 @@ class Cone:
     def in_orthant(cls, inequalities: Iterable[Sequence[Any]], ambient_dim: int) -> "Cone":
         """``{x >= 0 : a . x >= 0 for a in inequalities}``, by the fast exact double description
         of :mod:`.double_description` (no cdd round trip).  Used for every surface cone."""
+        return cls.in_orthant_with_incidences(inequalities, ambient_dim)[0]
+
+    @classmethod
+    def in_orthant_with_incidences(cls, inequalities: Iterable[Sequence[Any]], ambient_dim: int) -> tuple["Cone", tuple[int, ...]]:
+        """:meth:`in_orthant`, and for each inequality the bit mask of the indices of the
+        cone's rays at which it vanishes (bit ``i`` for ``rays[i]``), from the double
+        description's zero sets: no scalar product is computed again, and the facets come
+        from the same zero sets.
+
+        >>> cone, masks = Cone.in_orthant_with_incidences([(1, -1), (0, 0)], 2)
+        >>> cone.rays, masks
+        (((1, 0), (1, 1)), (2, 3))
+        """
         ineqs, _ = _integer_vectors(inequalities, ambient_dim, "inequality")
-        ineqs = [a for a in ineqs if any(a)]
-        unit = [tuple(int(i == j) for j in range(ambient_dim)) for i in range(ambient_dim)]
-        return cls(extreme_rays_in_orthant(ineqs, ambient_dim), [], ineqs + unit, ambient_dim)
+        n = ambient_dim
+        nonzero = [a for a in ineqs if any(a)]
+        rays, zero_sets = orthant_double_description(nonzero, n)
+        order = sorted(range(len(rays)), key=rays.__getitem__)
+
+        def rays_on(bit: int) -> int:
+            mask = 0
+            for new, old in enumerate(order):
+                if zero_sets[old] & bit:
+                    mask |= 1 << new
+            return mask
+
+        everything = (1 << len(rays)) - 1
+        form_masks = [rays_on(1 << (n + k)) for k in range(len(nonzero))]
+        unit = [tuple(int(i == j) for j in range(n)) for i in range(n)]
+        cone = cls.__new__(cls)
+        cone.ambient_dim = n
+        cone.lineality = ()
+        cone.rays = tuple(rays[i] for i in order)  # primitive and distinct already
+        cone._candidates = (*nonzero, *unit)
+        cone._candidate_masks = (*form_masks, *(rays_on(1 << j) for j in range(n)))
+        masks = iter(form_masks)
+        return cone, tuple(next(masks) if any(a) else everything for a in ineqs)
 
     @classmethod
     def orthant(cls, ambient_dim: int) -> "Cone":
@@ -141,23 +176,39 @@ class Cone:
     @cached_property
     def equations(self) -> tuple[IntVector, ...]:
         """A canonical basis of the orthogonal complement of the cone's linear span."""
+        if self.dim == self.ambient_dim:
+            return ()
         return kernel([*self.rays, *self.lineality], self.ambient_dim)
 
     @cached_property
     def _facet_data(self) -> tuple[tuple[IntVector, frozenset[int]], ...]:
+        # Every candidate inequality is valid and every facet is among them, so the rays tight
+        # at a candidate form a face, and the facets are the inclusion-maximal proper ones:
+        # no rank is needed.  (A candidate tight at every ray is an implicit equation.)
         if self.dim == self.lineality_dim:
             return ()  # a linear subspace has no proper faces but itself
-        target = self.dim - 1
-        by_rays: dict[frozenset[int], IntVector] = {}
-        everything = len(self.rays)
-        for a, values in zip(self._candidates, products(self._candidates, self.rays)):
-            tight = frozenset(i for i, v in enumerate(values) if v == 0)
-            if len(tight) == everything or tight in by_rays:
-                continue  # an implicit equation, or a facet already found
-            if len(tight) + self.lineality_dim >= target and rank([*(self.rays[i] for i in tight), *self.lineality]) == target:
-                by_rays[tight] = a
-        normals = project_orthogonally(list(by_rays.values()), self.equations)
-        return tuple(sorted(zip(normals, by_rays.keys())))
+        everything = (1 << len(self.rays)) - 1
+        normal_of: dict[int, IntVector] = {}
+        for a, tight in zip(self._candidates, self._candidate_masks or self._tight_masks()):
+            if tight != everything:
+                normal_of.setdefault(tight, a)
+        maximal: list[int] = []
+        for tight in sorted(normal_of, key=int.bit_count, reverse=True):
+            if not any(tight & m == tight for m in maximal):
+                maximal.append(tight)
+        normals = project_orthogonally([normal_of[m] for m in maximal], self.equations)
+        incidences = [frozenset(i for i in range(len(self.rays)) if m >> i & 1) for m in maximal]
+        return tuple(sorted(zip(normals, incidences)))
+
+    def _tight_masks(self) -> list[int]:
+        masks = []
+        for values in products(self._candidates, self.rays):
+            tight = 0
+            for i, v in enumerate(values):
+                if not v:
+                    tight |= 1 << i
+            masks.append(tight)
+        return masks
 
     @property
     def facets(self) -> tuple[IntVector, ...]:
@@ -168,6 +219,11 @@ class Cone:
     def facet_incidences(self) -> tuple[frozenset[int], ...]:
         """For each facet (in the order of :attr:`facets`), the indices of the rays on it."""
         return tuple(rays for _, rays in self._facet_data)
+
+    @cached_property
+    def facet_masks(self) -> tuple[int, ...]:
+        """:attr:`facet_incidences` as bit masks (bit ``i`` for ``rays[i]``)."""
+        return tuple(sum(1 << i for i in rays) for _, rays in self._facet_data)
 
     def facet_cone(self, index: int) -> "Cone":
         """The facet number ``index`` as a cone of its own."""

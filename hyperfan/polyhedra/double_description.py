@@ -27,7 +27,7 @@ from typing import Sequence
 
 IntVector = tuple[int, ...]
 
-__all__ = ["extreme_rays_in_orthant", "add_inequality"]
+__all__ = ["extreme_rays_in_orthant", "orthant_double_description", "add_inequality"]
 
 
 def extreme_rays_in_orthant(forms: Sequence[IntVector], ambient_dim: int) -> list[IntVector]:
@@ -38,13 +38,24 @@ def extreme_rays_in_orthant(forms: Sequence[IntVector], ambient_dim: int) -> lis
     >>> extreme_rays_in_orthant([(-1, -1)], 2)
     []
     """
+    return orthant_double_description(forms, ambient_dim)[0]
+
+
+def orthant_double_description(forms: Sequence[IntVector], ambient_dim: int) -> tuple[list[IntVector], list[int]]:
+    """The extreme rays of ``{w >= 0 : f . w >= 0 for f in forms}`` with their zero sets:
+    bit ``j < n`` of ``zero_sets[i]`` says ``w_j = 0`` at ``rays[i]``, bit ``n + k`` that
+    ``forms[k]`` vanishes there.
+
+    >>> orthant_double_description([(1, -1)], 2)  # (1, 0) has w_1 = 0; (1, 1) is on the form
+    ([(1, 0), (1, 1)], [2, 4])
+    """
     n = ambient_dim
     rays: list[IntVector] = [tuple(int(i == j) for j in range(n)) for i in range(n)]
     everything = (1 << n) - 1
     zero_sets = [everything ^ (1 << i) for i in range(n)]
     for k, form in enumerate(forms):
         rays, zero_sets = add_inequality(rays, zero_sets, form, 1 << (n + k), n)
-    return rays
+    return rays, zero_sets
 
 
 def add_inequality(

@@ -20,7 +20,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Iterable
 
-__all__ = ["FaceLattice", "build_face_lattice", "cone_faces"]
+__all__ = ["FaceLattice", "build_face_lattice", "cone_faces", "fan_faces"]
 
 
 @dataclass(frozen=True)
@@ -79,33 +79,77 @@ def build_face_lattice(dims: dict[frozenset[int], int], covers: dict[frozenset[i
 
 
 def cone_faces(top: frozenset[int], top_dim: int, facets: Iterable[frozenset[int]], bottom_dim: int) -> tuple[dict[frozenset[int], int], dict[frozenset[int], set[frozenset[int]]]]:
-    """Faces of a cone from its ray-facet incidences: the facets of a face G are the maximal
-    sets among the ``G & F`` (F a facet of the cone) other than G; dimensions drop by one at
-    each cover.  Cost: (number of faces) x (number of facets) intersections of bit sets.
+    """Faces of one cone from its ray-facet incidences (see :func:`fan_faces`), with the
+    covering relations."""
+    return fan_faces([(top, top_dim, facets)], bottom_dim, covers=True)
+
+
+def fan_faces(
+    cones: Iterable[tuple[Iterable[int], int, Iterable[Iterable[int]]]], bottom_dim: int, covers: bool = False, lowest: int | None = None
+) -> tuple[dict[frozenset[int], int], dict[frozenset[int], set[frozenset[int]]]]:
+    """Every face of a collection of cones that meet in common faces (a fan, or one cone),
+    each once: ``cones`` are ``(ray indices, dimension, facets as ray index sets)`` with global
+    ray indices; ``bottom_dim`` is the dimension of the minimal face (the lineality space's).
+
+    Top down, and each face once however many cones contain it: the facets of a face ``G``
+    of a cone ``C`` are the maximal sets among ``G & F`` (``F`` a facet of ``C``) other than
+    ``G``, whichever cone containing ``G`` is used, and a face whose rays are independent
+    (as many as its dimension above ``bottom_dim``) is simplicial: its facets drop one ray
+    each.  Dimensions drop by one at each cover, so no rank is computed.  Cost: (number of
+    faces) x (facets of a cone containing each) intersections of bit masks.  Faces below
+    dimension ``lowest`` (default ``bottom_dim``) are not listed.
+
+    Returns face -> dimension and, with ``covers=True``, face -> the faces it covers.
     """
-    masks = [sum(1 << i for i in f) for f in facets]
-    top_mask = sum(1 << i for i in top)
-    dims = {top_mask: top_dim}
-    covers: dict[int, list[int]] = {}
-    frontier = [top_mask]
-    while frontier:
-        new = []
-        for face in frontier:
-            if dims[face] == bottom_dim:
+    lowest = bottom_dim if lowest is None else lowest
+    pending: dict[int, dict[int, list[int]]] = {}  # dimension -> face mask -> facet masks of a cone having it
+    for rays, dim, facets in cones:
+        top = _mask(rays)
+        pending.setdefault(dim, {}).setdefault(top, [_mask(f) for f in facets])
+    dims: dict[int, int] = {}
+    below_of: dict[int, list[int]] = {}
+    for dim in range(max(pending, default=lowest), lowest - 1, -1):
+        level = pending.pop(dim, {})
+        following = pending.setdefault(dim - 1, {})
+        for face, masks in level.items():
+            if face in dims:
+                continue  # a face of a lower-dimensional maximal cone met again
+            dims[face] = dim
+            if dim == lowest:
                 continue
-            candidates = sorted({face & f for f in masks} - {face}, key=lambda m: -m.bit_count())
-            below: list[int] = []
-            for c in candidates:
-                if not any(c & b == c for b in below):
-                    below.append(c)
-            covers[face] = below
+            if face.bit_count() == dim - bottom_dim:
+                below = [face ^ bit for bit in _bits(face)]
+            else:
+                below = []
+                for c in sorted({face & f for f in masks} - {face}, key=lambda m: -m.bit_count()):
+                    if not any(c & b == c for b in below):
+                        below.append(c)
+            if covers:
+                below_of[face] = below
             for c in below:
-                if c not in dims:
-                    dims[c] = dims[face] - 1
-                    new.append(c)
-        frontier = new
-    named = {m: frozenset(i for i in range(m.bit_length()) if m >> i & 1) for m in dims}
+                following.setdefault(c, masks)
+    named = {m: frozenset(_indices(m)) for m in dims}
     return (
         {named[m]: d for m, d in dims.items()},
-        {named[m]: {named[c] for c in below} for m, below in covers.items()},
+        {named[m]: {named[c] for c in below} for m, below in below_of.items()},
     )
+
+
+def _mask(indices: Iterable[int]) -> int:
+    mask = 0
+    for i in indices:
+        mask |= 1 << i
+    return mask
+
+
+def _bits(mask: int) -> list[int]:
+    bits = []
+    while mask:
+        low = mask & -mask
+        bits.append(low)
+        mask ^= low
+    return bits
+
+
+def _indices(mask: int) -> list[int]:
+    return [low.bit_length() - 1 for low in _bits(mask)]

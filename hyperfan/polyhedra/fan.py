@@ -35,7 +35,7 @@ from ..errors import InputError
 from ..numbers import primitive_integer_vector
 from ..numbers.linalg import canonical_basis, project_orthogonally
 from .cone import Cone
-from .face_lattice import FaceLattice, build_face_lattice, cone_faces
+from .face_lattice import FaceLattice, build_face_lattice, fan_faces
 
 if TYPE_CHECKING:  # pragma: no cover
     from .verify import Report
@@ -148,17 +148,15 @@ class Fan:
     @cached_property
     def face_lattice(self) -> FaceLattice:
         """Every cone of the fan (faces of the maximal cones, the minimal one as the empty set),
-        by its ray indices, with dimensions and covering relations, built from each maximal
-        cone's lattice.  Meaningful for a valid fan."""
-        dims: dict[frozenset[int], int] = {}
-        covers: dict[frozenset[int], set[frozenset[int]]] = {}
-        for cone in self.maximal_cones:
-            local = [self._ray_index.get(r, -1) for r in cone.rays]
-            incidences = [frozenset(local[i] for i in f) for f in cone.facet_incidences]
-            cone_dims, cone_covers = cone_faces(frozenset(local), cone.dim, incidences, cone.lineality_dim)
-            dims.update(cone_dims)
-            for face, below in cone_covers.items():
-                covers.setdefault(face, set()).update(below)
+        by its ray indices, with dimensions and covering relations, each face once
+        (:func:`.face_lattice.fan_faces`).  Meaningful for a valid fan."""
+        cones = []
+        for k, cone in enumerate(self.maximal_cones):
+            if cone.lineality != self.lineality:
+                raise InputError(f"cone {k} has a larger lineality space than the fan: these cones are not a fan (verify says why)")
+            local = [self._ray_index[r] for r in cone.rays]
+            cones.append((local, cone.dim, [[local[i] for i in f] for f in cone.facet_incidences]))
+        dims, covers = fan_faces(cones, self.lineality_dim, covers=True)
         return build_face_lattice(dims, covers)
 
     def cones(self, dim: int | None = None) -> tuple[frozenset[int], ...]:

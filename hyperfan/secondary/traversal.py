@@ -27,12 +27,12 @@ import time
 from collections import deque
 from dataclasses import dataclass, field
 from functools import cached_property
+from operator import mul
 from typing import Callable, Optional
 
 from ..errors import InternalError
-from ..numbers.linalg import products
 from ..polyhedra.cone import Cone
-from ..polyhedra.face_lattice import cone_faces
+from ..polyhedra.face_lattice import fan_faces
 from ..surface.delaunay import PerturbedWeight, delaunay_with_forms, flip_to_delaunay
 from ..surface.triangulation import DecoratedTriangulation, half_edge_label
 from .triangulation_cone import TriangulationCone
@@ -121,15 +121,10 @@ class SurfaceFan:
 
     @cached_property
     def faces(self) -> dict[frozenset[int], int]:
-        """Every non-zero cone of the fan, as a set of ray indices, with its dimension."""
-        result: dict[frozenset[int], int] = {}
-        for fc in self.maximal_cones:
-            cone = fc.cone
-            dims, _covers = cone_faces(frozenset(range(len(cone.rays))), cone.dim, cone.facet_incidences, 0)
-            for local, dim in dims.items():
-                if dim:
-                    result.setdefault(frozenset(fc.ray_indices[i] for i in local), dim)
-        return result
+        """Every non-zero cone of the fan, as a set of ray indices, with its dimension (each
+        face once, top down from the maximal cones' facets: :func:`fan_faces`)."""
+        cones = ((c.ray_indices, self.ambient_dim, [f.rays for f in c.facets]) for c in self.maximal_cones)
+        return fan_faces(cones, 0, lowest=1)[0]
 
     @cached_property
     def f_vector(self) -> tuple[int, ...]:
@@ -257,7 +252,7 @@ def secondary_fan(
             crossed, flips, forms = delaunay_with_forms(
                 tc.triangulation, PerturbedWeight(point, tuple(-x for x in normal)), forms=tc.forms
             )
-            other = TriangulationCone(crossed, forms)
+            other = TriangulationCone(crossed, forms, near=tc)
             _check_neighbour(cone, i, other.cone)
             key = other.cone.key
             if key in index_of:
@@ -280,10 +275,11 @@ def secondary_fan(
 def _check_neighbour(cone: Cone, facet: int, other: Cone) -> None:
     if not other.is_full_dimensional:
         raise InternalError("crossing a facet led to a triangulation whose cone is not full-dimensional")
-    facet_rays = [cone.rays[j] for j in cone.facet_incidences[facet]]
-    if any(v < 0 for row in products(other.facets, facet_rays) for v in row):
-        raise InternalError("the cone across a facet does not contain that facet")
-    (side,) = products([cone.facets[facet]], other.rays)
+    on_other = set(other.rays)
+    if any(cone.rays[j] not in on_other for j in cone.facet_incidences[facet]):
+        raise InternalError("the cone across a facet does not have that facet's rays as rays")
+    normal = cone.facets[facet]
+    side = [sum(map(mul, normal, r)) for r in other.rays]
     if any(v > 0 for v in side) or not any(side):
         raise InternalError("the cone across a facet is not on the facet's far side")
 

@@ -17,7 +17,6 @@ from functools import cached_property
 from typing import Any
 
 from ..numbers import dot, primitive_integer_vector
-from ..numbers.linalg import products
 from ..polyhedra.cone import Cone
 from ..surface.delaunay import edge_forms
 from ..surface.triangulation import DecoratedTriangulation
@@ -28,19 +27,36 @@ __all__ = ["TriangulationCone", "triangulation_cone"]
 class TriangulationCone:
     """A triangulation together with its cone and its edge forms."""
 
-    def __init__(self, triangulation: DecoratedTriangulation, forms: tuple | None = None):
-        # ``forms``: the edge forms of ``triangulation`` if already known (the flip algorithm has them)
+    def __init__(self, triangulation: DecoratedTriangulation, forms: tuple | None = None, near: "TriangulationCone | None" = None):
+        # ``forms``: the edge forms of ``triangulation`` if already known (the flip algorithm
+        # has them); ``near``: a triangulation cone some flips away whose unchanged forms are
+        # the very same objects (their integer forms are reused).
         self.triangulation = triangulation
         self.forms = edge_forms(triangulation) if forms is None else forms
+        self._near = near
 
     @cached_property
     def integer_forms(self) -> tuple[tuple[int, ...], ...]:
         """Each edge form scaled to a primitive integer vector (same half-space)."""
-        return tuple(primitive_integer_vector(f) for f in self.forms)
+        near, self._near = self._near, None
+        if near is None or len(near.forms) != len(self.forms):
+            return tuple(primitive_integer_vector(f) for f in self.forms)
+        return tuple(
+            old if f is g else primitive_integer_vector(f) for f, g, old in zip(self.forms, near.forms, near.integer_forms)
+        )
 
     @cached_property
     def cone(self) -> Cone:
-        return Cone.in_orthant(self.integer_forms, self.triangulation.num_punctures)
+        return self._cone_and_edge_masks[0]
+
+    @cached_property
+    def edge_masks(self) -> tuple[int, ...]:
+        """For each edge, the bit mask of the cone's rays at which its form vanishes."""
+        return self._cone_and_edge_masks[1]
+
+    @cached_property
+    def _cone_and_edge_masks(self) -> tuple[Cone, tuple[int, ...]]:
+        return Cone.in_orthant_with_incidences(self.integer_forms, self.triangulation.num_punctures)
 
     @cached_property
     def trivial_edges(self) -> tuple[int, ...]:
@@ -52,21 +68,19 @@ class TriangulationCone:
         return tuple(e for e, f in enumerate(self.integer_forms) if dot(f, point) == 0)
 
     @cached_property
-    def _facet_values(self) -> list[list[int]]:
-        """``values[e][i]``: the integer form of edge ``e`` at the interior point of facet ``i``."""
-        return products(self.integer_forms, self.cone.facet_interior_points)
-
-    @cached_property
     def weakly_delaunay_on_cone(self) -> tuple[int, ...]:
         """Edges whose form vanishes on the whole cone: the trivial ones, and for a
-        lower-dimensional cone also those whose hyperplane contains it."""
-        return self.weakly_delaunay_at(self.cone.relative_interior_point())
+        lower-dimensional cone also those whose hyperplane contains it.  (The forms are
+        non-negative on the cone, so vanishing on it means vanishing at every ray.)"""
+        everything = (1 << len(self.cone.rays)) - 1
+        return tuple(e for e, mask in enumerate(self.edge_masks) if mask == everything)
 
     def weakly_delaunay_on_facet(self, index: int) -> tuple[int, ...]:
         """The thesis' flips at facet ``index`` of :attr:`cone`: the edges weakly Delaunay on the
-        whole facet but not on the whole cone."""
-        on_cone = self.weakly_delaunay_on_cone
-        return tuple(e for e, values in enumerate(self._facet_values) if values[index] == 0 and e not in on_cone)
+        whole facet (their forms vanish at every ray of it) but not on the whole cone."""
+        facet = self.cone.facet_masks[index]
+        everything = (1 << len(self.cone.rays)) - 1
+        return tuple(e for e, mask in enumerate(self.edge_masks) if facet & mask == facet and mask != everything)
 
     def facet_in_orthant_boundary(self, index: int) -> bool:
         """Whether the facet lies in a coordinate hyperplane ``w_v = 0``."""

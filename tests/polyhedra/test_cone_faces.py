@@ -53,3 +53,46 @@ def test_containment_of_points_and_cones():
     assert sorted(CUBE.rays[i] for i in CUBE.face_containing((1, 1, 1, 1))) == [(1, 1, 1, 1)]
     with pytest.raises(InputError):
         CUBE.face_containing((2, 0, 0, 1))
+
+
+def brute_force_faces(cones):
+    """Faces of a fan the slow way: every intersection of a set of facets of a maximal cone
+    (the cone itself for the empty set), its dimension by an exact rank of its rays."""
+    from itertools import combinations
+
+    from hyperfan.numbers.linalg import rank
+
+    found = {}
+    for rays, ray_vectors, facets in cones:
+        for k in range(len(facets) + 1):
+            for chosen in combinations(facets, k):
+                face = frozenset(rays).intersection(*chosen)
+                if face and face not in found:
+                    found[face] = rank([ray_vectors[i] for i in face])
+    return found
+
+
+@pytest.mark.parametrize("punctures", [4, 5])
+def test_fan_faces_of_a_surface_fan_against_brute_force(punctures):
+    # Top down with each face once (and simplicial faces by dropping rays) must find exactly
+    # the intersections of facets, with the dimensions exact ranks give.
+    from hyperfan.secondary.traversal import secondary_fan
+    from hyperfan.surface.library import sphere
+
+    fan = secondary_fan(sphere(punctures))
+    cones = [(c.ray_indices, fan.rays, [f.rays for f in c.facets]) for c in fan.maximal_cones]
+    assert fan.faces == brute_force_faces(cones)
+
+
+def test_fan_faces_of_a_non_simplicial_non_pure_fan():
+    from hyperfan.polyhedra.fan import Fan
+
+    cube = [(1, 1, 1), (1, -1, 1), (-1, -1, 1), (-1, 1, 1)]  # a square pyramid: not simplicial
+    fan = Fan.from_cones([Cone.from_rays(cube), Cone.from_rays([(1, 1, 1), (1, 1, -1)])])  # and a 2-dimensional maximal cone beside it
+    lattice = fan.face_lattice
+    cones = [([fan.rays.index(r) for r in c.rays], fan.rays, [[fan.rays.index(c.rays[i]) for i in f] for f in c.facet_incidences]) for c in fan.maximal_cones]
+    expected = brute_force_faces(cones)
+    assert {f: d for f, d in zip(lattice.faces, lattice.dims) if f} == expected
+    assert lattice.f_vector == (1, 5, 5, 1)  # rays; 4 triangles of the pyramid and the 2-cone; the pyramid
+    for face, below in zip(lattice.faces, lattice.covers):
+        assert all(lattice.faces[j] < face and lattice.dims[j] == lattice.dims[lattice.faces.index(face)] - 1 for j in below)
