@@ -136,23 +136,22 @@ class Cone:
         nonzero = [a for a in ineqs if any(a)]
         rays, zero_sets = orthant_double_description(nonzero, n)
         order = sorted(range(len(rays)), key=rays.__getitem__)
-
-        def rays_on(bit: int) -> int:
-            mask = 0
-            for new, old in enumerate(order):
-                if zero_sets[old] & bit:
-                    mask |= 1 << new
-            return mask
-
+        constraint_masks = [0] * (n + len(nonzero))  # bit j < n: w_j >= 0; bit n + k: nonzero[k]
+        for new, old in enumerate(order):
+            z = zero_sets[old]
+            while z:
+                low = z & -z
+                constraint_masks[low.bit_length() - 1] |= 1 << new
+                z ^= low
         everything = (1 << len(rays)) - 1
-        form_masks = [rays_on(1 << (n + k)) for k in range(len(nonzero))]
+        form_masks = constraint_masks[n:]
         unit = [tuple(int(i == j) for j in range(n)) for i in range(n)]
         cone = cls.__new__(cls)
         cone.ambient_dim = n
         cone.lineality = ()
         cone.rays = tuple(rays[i] for i in order)  # primitive and distinct already
         cone._candidates = (*nonzero, *unit)
-        cone._candidate_masks = (*form_masks, *(rays_on(1 << j) for j in range(n)))
+        cone._candidate_masks = (*form_masks, *constraint_masks[:n])
         masks = iter(form_masks)
         return cone, tuple(next(masks) if any(a) else everything for a in ineqs)
 
