@@ -138,10 +138,21 @@ def machine_info() -> dict[str, object]:
         "git_diff_sha1": diff_sha1,
         "load_average_start": list(os.getloadavg()),
         "note": "shared 2-core machine: single runs are noisy; medians are reported",
+        "bytecode": "hyperfan's .pyc files written by compileall before timing (as pip install does)",
     }
 
 
+def compile_bytecode() -> None:
+    """Write hyperfan's ``.pyc`` files once, as ``pip install`` does.  This machine sets
+    ``PYTHONDONTWRITEBYTECODE=1``, so an editable checkout would otherwise recompile every
+    module from source in every run (about 40 ms), which no installed hyperfan does."""
+    import compileall
+
+    compileall.compile_dir(str(ROOT / "hyperfan"), quiet=1)
+
+
 def run(args: argparse.Namespace) -> dict[str, object]:
+    compile_bytecode()
     info = machine_info()
     records = []
     with tempfile.TemporaryDirectory(prefix="bench_fan_") as tmp:

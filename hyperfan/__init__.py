@@ -6,36 +6,52 @@
 (47, (42, 132, 138, 47))
 
 The core (numbers, surfaces, cones, fans, traversal) imports neither plotting nor the CLI.
+The names below are imported on first use (PEP 562), so that ``hyperfan fan`` loads only
+the modules it needs.
 """
+
+from __future__ import annotations
+
+import importlib
+from typing import Any
 
 __version__ = "0.1.0"
 
-from .errors import HyperfanError, InputError, InternalError  # noqa: E402
-from .numbers import get_backend, parse_rational  # noqa: E402
-from .polyhedra.cone import Cone  # noqa: E402
-from .surface import library  # noqa: E402
-from .surface.delaunay import PerturbedWeight, edge_forms, flip_to_delaunay, is_delaunay  # noqa: E402
-from .surface.formats import read_surface, write_surface  # noqa: E402
-from .surface.triangulation import DecoratedTriangulation  # noqa: E402
-from .secondary.traversal import SurfaceFan, secondary_fan  # noqa: E402
-from .secondary.triangulation_cone import triangulation_cone  # noqa: E402
+# public name -> module that defines it
+_PUBLIC = {
+    "HyperfanError": ".errors",
+    "InputError": ".errors",
+    "InternalError": ".errors",
+    "get_backend": ".numbers",
+    "parse_rational": ".numbers",
+    "Cone": ".polyhedra.cone",
+    "library": ".surface.library",
+    "PerturbedWeight": ".surface.delaunay",
+    "edge_forms": ".surface.delaunay",
+    "flip_to_delaunay": ".surface.delaunay",
+    "is_delaunay": ".surface.delaunay",
+    "read_surface": ".surface.formats",
+    "write_surface": ".surface.formats",
+    "DecoratedTriangulation": ".surface.triangulation",
+    "SurfaceFan": ".secondary.traversal",
+    "secondary_fan": ".secondary.traversal",
+    "triangulation_cone": ".secondary.triangulation_cone",
+}
 
-__all__ = [
-    "Cone",
-    "DecoratedTriangulation",
-    "HyperfanError",
-    "InputError",
-    "InternalError",
-    "PerturbedWeight",
-    "SurfaceFan",
-    "edge_forms",
-    "flip_to_delaunay",
-    "get_backend",
-    "is_delaunay",
-    "library",
-    "parse_rational",
-    "read_surface",
-    "secondary_fan",
-    "triangulation_cone",
-    "write_surface",
-]
+__all__ = sorted(_PUBLIC)
+
+
+def __getattr__(name: str) -> Any:
+    module = _PUBLIC.get(name)
+    if module is None:
+        raise AttributeError(f"module 'hyperfan' has no attribute {name!r}")
+    if name == "library":
+        value: Any = importlib.import_module(module, __name__)
+    else:
+        value = getattr(importlib.import_module(module, __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted([*globals(), *_PUBLIC])

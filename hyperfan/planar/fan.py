@@ -35,16 +35,15 @@ and gfan do); rays are sorted lexicographically, maximal cones by their ray indi
 
 from __future__ import annotations
 
-import gc
 import math
 import time
 from collections import deque
-from contextlib import contextmanager
 from dataclasses import dataclass, field
 from functools import cached_property
 from typing import Any, Callable
 
 from ..errors import InternalError
+from ..gc_pause import paused_garbage_collector
 from ..numbers.linalg import project_orthogonally, rank
 from ..polyhedra import cdd_adapter
 from ..polyhedra.cone import Cone
@@ -229,20 +228,6 @@ class PlanarFan:
             "f-vector (modulo lineality)": " ".join(map(str, self.f_vector)),
             "time": f"{self.seconds:.2f} s",
         }
-
-
-@contextmanager
-def paused_garbage_collector():
-    """Pause Python's cyclic garbage collector.  The traversal allocates many small objects
-    and no reference cycles; reference counting frees them all the same, and the traversal
-    runs about 40% faster without the collector's repeated scans of the growing heap."""
-    enabled = gc.isenabled()
-    gc.disable()
-    try:
-        yield
-    finally:
-        if enabled:
-            gc.enable()
 
 
 def first_triangulation(config: PointConfiguration) -> Triangulation:

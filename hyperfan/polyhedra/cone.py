@@ -29,7 +29,6 @@ from typing import TYPE_CHECKING, Any, Iterable, Sequence
 from ..errors import InputError
 from ..numbers import dot, primitive_integer_vector
 from ..numbers.linalg import canonical_basis, kernel, products, project_orthogonally, rank
-from . import cdd_adapter
 from .double_description import orthant_double_description
 
 IntVector = tuple[int, ...]
@@ -92,6 +91,8 @@ class Cone:
         eqs, ambient_dim = _integer_vectors(equations, ambient_dim, "equation")
         if ambient_dim is None:
             raise InputError("a cone without inequalities needs its ambient dimension")
+        from . import cdd_adapter  # pycddlib loads only when a cone needs it
+
         rays, lineality = cdd_adapter.generators_of(ineqs, eqs, ambient_dim)
         candidates = ineqs + eqs + [tuple(-x for x in e) for e in eqs]
         return cls(rays, lineality, candidates, ambient_dim)
@@ -108,6 +109,8 @@ class Cone:
         lin_list, ambient_dim = _integer_vectors(lineality, ambient_dim, "lineality vector")
         if ambient_dim is None:
             raise InputError("a cone without rays needs its ambient dimension")
+        from . import cdd_adapter
+
         ineqs, eqs = cdd_adapter.inequalities_of(ray_list, lin_list, ambient_dim)
         # cdd's V->H output is irredundant; going back H->V gives the extreme rays only.
         rays_out, lin_out = cdd_adapter.generators_of(ineqs, eqs, ambient_dim)
@@ -209,12 +212,12 @@ class Cone:
             masks.append(tight)
         return masks
 
-    @property
+    @cached_property
     def facets(self) -> tuple[IntVector, ...]:
         """Inner facet normals (``a . x >= 0`` on the cone), canonical, sorted."""
         return tuple(normal for normal, _ in self._facet_data)
 
-    @property
+    @cached_property
     def facet_incidences(self) -> tuple[frozenset[int], ...]:
         """For each facet (in the order of :attr:`facets`), the indices of the rays on it."""
         return tuple(rays for _, rays in self._facet_data)

@@ -31,6 +31,7 @@ from operator import mul
 from typing import Callable, Optional
 
 from ..errors import InternalError
+from ..gc_pause import paused_garbage_collector
 from ..polyhedra.cone import Cone
 from ..polyhedra.face_lattice import fan_faces
 from ..surface.delaunay import PerturbedWeight, delaunay_with_forms, flip_to_delaunay
@@ -124,7 +125,8 @@ class SurfaceFan:
         """Every non-zero cone of the fan, as a set of ray indices, with its dimension (each
         face once, top down from the maximal cones' facets: :func:`fan_faces`)."""
         cones = ((c.ray_indices, self.ambient_dim, [f.rays for f in c.facets]) for c in self.maximal_cones)
-        return fan_faces(cones, 0, lowest=1)[0]
+        with paused_garbage_collector():
+            return fan_faces(cones, 0, lowest=1)[0]
 
     @cached_property
     def f_vector(self) -> tuple[int, ...]:
@@ -206,6 +208,11 @@ def secondary_fan(
     interior facet anyway and checks that it arrives where the fan structure says (slower;
     a self-test).  ``progress(done, known)`` is called after each maximal cone.
     """
+    with paused_garbage_collector():
+        return _secondary_fan(surface, progress, cross_every_facet)
+
+
+def _secondary_fan(surface: DecoratedTriangulation, progress: ProgressCallback | None, cross_every_facet: bool) -> SurfaceFan:
     started = time.perf_counter()
     start = TriangulationCone(first_maximal_cone(surface))
     if not start.cone.is_full_dimensional:

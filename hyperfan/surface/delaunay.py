@@ -174,15 +174,26 @@ def flip_to_delaunay(
 
 
 class _CornersOnDemand:
-    """``k(g)`` computed when asked, for the few half-edges around one flip."""
+    """``k(g)`` computed when first asked and remembered while ``g``'s triangle stays: a flip
+    of ``e`` changes only the two triangles on ``e`` (angle sums are flip-invariant)."""
 
-    __slots__ = ("t", "sums")
+    __slots__ = ("t", "sums", "known")
 
     def __init__(self, t: DecoratedTriangulation):
-        self.t, self.sums = t, t.angle_sums()
+        self.t, self.sums, self.known = t, t.angle_sums(), {}
 
     def __getitem__(self, g: int) -> Any:
-        return self.t.corner(g) / self.sums[self.t.corner_vertex(g)]
+        k = self.known.get(g)
+        if k is None:
+            k = self.known[g] = self.t.corner(g) / self.sums[self.t.corner_vertex(g)]
+        return k
+
+    def flipped(self, t: DecoratedTriangulation, e: int) -> None:
+        """``t`` is the previous triangulation with edge ``e`` flipped."""
+        self.t = t
+        for h in (e, ~e):
+            for g in (h, t.next(h), t.prev(h)):
+                self.known.pop(g, None)
 
 
 def delaunay_with_forms(
@@ -199,6 +210,7 @@ def delaunay_with_forms(
     current = t
     forms = list(edge_forms(t) if forms is None else forms)
     signs = [sign_at(f, weight) for f in forms]
+    corners = _CornersOnDemand(t)
     while True:
         bad = next((e for e, s in enumerate(signs) if s < 0), None)
         if bad is None:
@@ -209,7 +221,7 @@ def delaunay_with_forms(
             raise InternalError(f"self-folded edge {bad} is not Delaunay, which the theory rules out")
         current = current.flip(bad)
         flips.append(bad)
-        corners = _CornersOnDemand(current)
+        corners.flipped(current, bad)
         for h in (bad, current.next(bad), current.prev(bad), current.next(~bad), current.prev(~bad)):
             e = current.edge(h)
             forms[e] = edge_form(current, e, corners)

@@ -13,7 +13,14 @@ from surface_slices import cone_of_three_punctures, forms_from_thesis
 from hyperfan.errors import InputError
 from hyperfan.numbers import dot, to_fraction
 from hyperfan.secondary.triangulation_cone import triangulation_cone
-from hyperfan.surface.delaunay import PerturbedWeight, edge_forms, flip_to_delaunay, is_delaunay, non_delaunay_edges
+from hyperfan.surface.delaunay import (
+    PerturbedWeight,
+    delaunay_with_forms,
+    edge_forms,
+    flip_to_delaunay,
+    is_delaunay,
+    non_delaunay_edges,
+)
 from hyperfan.surface.library import thrice_punctured_sphere
 
 
@@ -35,6 +42,19 @@ def test_flip_algorithm_ends_in_a_triangulation_whose_cone_contains_the_weight(d
     assert triangulation_cone(result).cone.contains(w)
     assert flip_to_delaunay(result, w) == (result, [])  # nothing left to flip
     assert result.angle_sums() == t.angle_sums()
+
+
+@PROPERTY
+@given(st.data())
+def test_forms_updated_through_flips_are_the_forms_of_the_result(data):
+    # delaunay_with_forms recomputes only the five forms of each flipped square, with corner
+    # values remembered while their triangle stays: the result must be every form from scratch.
+    t = data.draw(surfaces(max_edges=15))
+    w = data.draw(positive_weights(t.num_punctures))
+    result, flips, forms = delaunay_with_forms(t, w)
+    assert result == t.flip_all(flips)
+    assert forms == edge_forms(result)
+    assert [tuple(map(to_fraction, f)) for f in forms] == forms_from_thesis(result)
 
 
 def _honest_parameter(polynomials: list[list[Fraction]]) -> Fraction:
