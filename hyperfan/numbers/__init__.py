@@ -74,6 +74,8 @@ class Backend:
 
     def parse(self, value: Any, what: str = "number") -> Any:
         """Read ``value`` (int, exact rational, or a string like ``"7/5"`` or ``"1.25"``)."""
+        if type(value) is int:
+            return self.rational(value, 1)
         frac = _parse_fraction(value, what)
         return self.rational(frac.numerator, frac.denominator)
 
