@@ -96,60 +96,35 @@ def fan_faces(
     ``G``, whichever cone containing ``G`` is used, and a face whose rays are independent
     (as many as its dimension above ``bottom_dim``) is simplicial: its facets drop one ray
     each.  Dimensions drop by one at each cover, so no rank is computed.  Cost: (number of
-    faces) x (facets of a cone containing each) intersections of bit masks.  Faces below
+    faces) x (facets of a cone containing each) intersections of small sets.  Faces below
     dimension ``lowest`` (default ``bottom_dim``) are not listed.
 
     Returns face -> dimension and, with ``covers=True``, face -> the faces it covers.
     """
     lowest = bottom_dim if lowest is None else lowest
-    pending: dict[int, dict[int, list[int]]] = {}  # dimension -> face mask -> facet masks of a cone having it
+    pending: dict[int, dict[frozenset[int], list[frozenset[int]]]] = {}  # dim -> face -> facets of a cone having it
     for rays, dim, facets in cones:
-        top = _mask(rays)
-        pending.setdefault(dim, {}).setdefault(top, [_mask(f) for f in facets])
-    dims: dict[int, int] = {}
-    below_of: dict[int, list[int]] = {}
+        pending.setdefault(dim, {}).setdefault(frozenset(rays), [frozenset(f) for f in facets])
+    dims: dict[frozenset[int], int] = {}
+    below_of: dict[frozenset[int], set[frozenset[int]]] = {}
     for dim in range(max(pending, default=lowest), lowest - 1, -1):
         level = pending.pop(dim, {})
         following = pending.setdefault(dim - 1, {})
-        for face, masks in level.items():
+        for face, facets in level.items():
             if face in dims:
                 continue  # a face of a lower-dimensional maximal cone met again
             dims[face] = dim
             if dim == lowest:
                 continue
-            if face.bit_count() == dim - bottom_dim:
-                below = [face ^ bit for bit in _bits(face)]
+            if len(face) == dim - bottom_dim:
+                below = [face.difference((r,)) for r in face]
             else:
                 below = []
-                for c in sorted({face & f for f in masks} - {face}, key=lambda m: -m.bit_count()):
-                    if not any(c & b == c for b in below):
+                for c in sorted({face & f for f in facets} - {face}, key=len, reverse=True):
+                    if not any(c <= b for b in below):
                         below.append(c)
             if covers:
-                below_of[face] = below
+                below_of[face] = set(below)
             for c in below:
-                following.setdefault(c, masks)
-    named = {m: frozenset(_indices(m)) for m in dims}
-    return (
-        {named[m]: d for m, d in dims.items()},
-        {named[m]: {named[c] for c in below} for m, below in below_of.items()},
-    )
-
-
-def _mask(indices: Iterable[int]) -> int:
-    mask = 0
-    for i in indices:
-        mask |= 1 << i
-    return mask
-
-
-def _bits(mask: int) -> list[int]:
-    bits = []
-    while mask:
-        low = mask & -mask
-        bits.append(low)
-        mask ^= low
-    return bits
-
-
-def _indices(mask: int) -> list[int]:
-    return [low.bit_length() - 1 for low in _bits(mask)]
+                following.setdefault(c, facets)
+    return dims, below_of
