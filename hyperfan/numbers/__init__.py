@@ -18,16 +18,27 @@ available; gmpy2's ``mpq`` and sympy's ``Rational`` come with the extra ``backen
 Traceback (most recent call last):
 ...
 hyperfan.errors.NumberError: number: 1.2 is a float, which is not exact; write it as a fraction string such as "6/5"
+
+Exact numbers get long: rays of generic surfaces have thousands of bits, and the exact LPs of
+polytopality reach tens of thousands of digits.  Python refuses by default to convert
+integers of more than 4300 digits to or from decimal strings (a guard for parsers of
+untrusted input), which would make printing, JSON files and pycddlib (it hands its GMP
+numbers over as strings) fail on them; importing hyperfan lifts that limit
+(``sys.set_int_max_str_digits(0)``).
 """
 
 from __future__ import annotations
 
 import math
+import sys
 from fractions import Fraction
 from numbers import Rational
 from typing import Any, Callable, Iterable, Sequence
 
 import flint
+
+if hasattr(sys, "set_int_max_str_digits"):  # Python >= 3.11 (and 3.10.7+): see the docstring
+    sys.set_int_max_str_digits(0)
 
 from ..errors import NumberError
 

@@ -20,8 +20,10 @@ Each entry of ``surfaces`` gives one or more surfaces (one row each):
     pin-cushion, tetrahedron or bipyramid; the ``(4g+2)``-gon coned to a centre for three
     punctures; the square torus for genus 1 with 4 punctures; otherwise the standard
     triangulation of :func:`hyperfan.surface.library.random_surface`), or ``"random"``: a
-    random gluing with random lengths, one surface per entry of ``seeds`` (default ``[1]``),
-    reproducible (:func:`~hyperfan.surface.library.random_surface`).
+    random gluing with random lengths ``p/q``, one surface per entry of ``seeds`` (default
+    ``[1]``), reproducible (:func:`~hyperfan.surface.library.random_surface`); ``max_numerator``
+    and ``max_denominator`` (defaults 9 and 4) bound ``p`` and ``q``: small ones often give
+    special decorations with coinciding lengths, large ones generic ones.
 ``file``
     a surface file in any format hyperfan reads.
 ``name`` (optional)
@@ -146,9 +148,13 @@ def surfaces_of(spec: dict[str, Any]) -> list[tuple[str, str, DecoratedTriangula
                 name = entry.get("name", f"g{genus} n{n} standard")
                 result.append((name, "standard", standard_surface(genus, n)))
             else:
+                sizes = {key: entry[key] for key in ("max_numerator", "max_denominator") if key in entry}
+                for key, value in sizes.items():
+                    if not isinstance(value, int) or isinstance(value, bool) or value < 1:
+                        raise InputError(f"{where}: {key} must be a positive integer, not {value!r}")
                 for seed in entry.get("seeds", [1]):
                     name = entry.get("name", f"g{genus} n{n} random") + f" seed {seed}"
-                    result.append((name, f"random (seed {seed})", library.random_surface(genus, n, seed=seed)))
+                    result.append((name, f"random (seed {seed})", library.random_surface(genus, n, seed=seed, **sizes)))
     return result
 
 

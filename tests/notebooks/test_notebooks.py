@@ -52,7 +52,7 @@ def run_notebook(name: str, tmp_path: Path, kernel) -> dict:
 
 def test_every_notebook_is_tested():
     tested = {"00_tutorial.ipynb", "05_1_sphere.ipynb", "05_2_hexagonal_torus.ipynb", "05_3_higher_genus.ipynb",
-              "05_4_four_punctures.ipynb"}
+              "05_4_four_punctures.ipynb", "06_census.ipynb"}
     assert {p.name for p in NOTEBOOKS.glob("*.ipynb")} == tested
 
 
@@ -108,3 +108,17 @@ def test_four_punctures_5_4(tmp_path, kernel):
     assert r["torus_projection_symmetries"] == [2, 2, 2, 2] and r["torus_projections_congruent"]
     assert r["figure17_segments"] == 132
     assert (tmp_path / "figure17.html").stat().st_size > 1_000_000  # plotly.js is inside
+
+
+def test_census_and_the_questions_of_section_6(tmp_path, kernel):
+    # Each statement of the notebook is asserted inside it; here the numbers it rests on.
+    r = run_notebook("06_census.ipynb", tmp_path, kernel)
+    assert r["rows"] == 33 and r["all_checked_polytopal"] and r["checked_polytopal"] >= 20  # question 4
+    assert r["sphere3_f_vectors"] == ["6 9 4"]  # section 5.1: one fan for every decoration
+    assert r["sphere4_generic_cones"] == [53] and r["sphere4_special_cones"] == 20
+    assert all(len(counts) > 1 for counts in r["varying_generic"].values())  # generic fans are not unique
+    assert r["generic_several_flips"] == 0  # asymmetry removes simultaneous flips (question 3)
+    assert r["perturbed_seed1"] == [[53, 0]] * 3
+    assert r["polymake_torus"] == [13, 4]
+    # question 2: on the square torus, flips necessitate new flips at 8 crossings
+    assert r["square_torus_crossings"] == {"exactly the weakly Delaunay edges": 42, "4 flips for 2 weakly Delaunay edges": 8}

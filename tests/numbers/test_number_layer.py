@@ -92,3 +92,17 @@ def test_surfaces_can_be_built_in_either_backend():
         assert all(isinstance(x, kind) for x in t.lengths)
         assert [to_fraction(x) for x in t.lengths] == [Fraction(7, 5), Fraction(5, 4), Fraction(3)]
         assert all(isinstance(x, kind) for x in random_surface(1, 2, 5, backend=name).lengths)
+
+
+def test_numbers_of_more_than_4300_digits_print_parse_and_cross_pycddlib():
+    # Python refuses decimal conversions of such integers by default; generic surfaces make
+    # them (rays of thousands of bits, polytopality LPs of 10^4 digits), so hyperfan lifts it.
+    from hyperfan.numbers import format_rational, parse_rational
+    from hyperfan.polyhedra.cone import Cone
+
+    huge = 7 ** 6000  # 5071 digits
+    text = f"{huge}/{huge + 2}"
+    assert format_rational(parse_rational(text)) == text
+    cone = Cone.from_rays([(huge, 1), (1, huge)])  # through cdd.gmp, which answers in strings
+    assert cone.rays == ((1, huge), (huge, 1))
+    assert cone.facets == ((-1, huge), (huge, -1))

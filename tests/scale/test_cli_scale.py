@@ -117,3 +117,18 @@ def test_census_spec_errors(tmp_path, capsys):
     spec.write_text(json.dumps({"surfaces": [{"genus": 0, "punctures": 4, "decoration": "odd"}]}))
     assert main(["census", str(spec)]) == 2
     assert "decoration" in capsys.readouterr().err
+    spec.write_text(json.dumps({"surfaces": [{"genus": 0, "punctures": 4, "decoration": "random", "max_numerator": 0}]}))
+    assert main(["census", str(spec)]) == 2
+    assert "max_numerator" in capsys.readouterr().err
+
+
+def test_census_random_lengths_of_a_given_size():
+    from hyperfan.secondary.census import surfaces_of
+
+    spec = {"surfaces": [{"genus": 0, "punctures": 4, "decoration": "random", "seeds": [1, 2],
+                          "max_numerator": 1000, "max_denominator": 1000}]}
+    rows = surfaces_of(spec)
+    assert [name for name, _, _ in rows] == ["g0 n4 random seed 1", "g0 n4 random seed 2"]
+    lengths = [x for _, _, s in rows for x in s.lengths]
+    assert max(x.p for x in lengths) > 9 and max(x.q for x in lengths) > 4  # beyond the small defaults
+    assert all(1 <= x.p <= 1000 and 1 <= x.q <= 1000 for x in lengths)
