@@ -7,7 +7,7 @@ import json
 from pathlib import Path
 
 from ..errors import FormatError
-from ..polyhedra.fan_formats import read_fan
+from ..polyhedra.fan_formats import FanFile, read_fan
 from ..polyhedra.polytopal import check_certificate, polytopality
 from ..polyhedra.verify import verify
 
@@ -21,7 +21,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "Exit 0 valid, 1 not a fan or wrong support (the report names every violation with a witness point), "
         "2 unreadable input.",
     )
-    check.add_argument("fan", help="fan file: hyperfan JSON, polymake JSON (PolyhedralFan) or gfan text")
+    check.add_argument("fan", help="fan file: hyperfan JSON, streamed hyperfan .jsonl, polymake JSON (PolyhedralFan) or gfan text")
     check.add_argument("--support", choices=["complete", "orthant", "none"], help="the support to check against ('none': only the fan axioms)")
     check.add_argument("--json", action="store_true", help="print the report as JSON")
     check.set_defaults(func=run_verify)
@@ -33,14 +33,21 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "any fan with convex support). Exit 0 polytopal, 1 not polytopal or non-convex support, 2 unreadable input. "
         "The certificate format is documented in docs/polyhedra.md.",
     )
-    poly.add_argument("fan", help="fan file: hyperfan JSON, polymake JSON (PolyhedralFan) or gfan text")
+    poly.add_argument("fan", help="fan file: hyperfan JSON, streamed hyperfan .jsonl, polymake JSON (PolyhedralFan) or gfan text")
     poly.add_argument("--certificate", metavar="FILE", help="write the certificate (heights and polyhedron, or a Farkas certificate) to FILE")
     poly.add_argument("--check", metavar="CERTIFICATE", help="instead of deciding, check an existing certificate against FAN (exit 2 if it proves nothing)")
     poly.set_defaults(func=run_polytopal)
 
 
+def read_any_fan(path: str) -> FanFile:
+    """A fan file of any format :func:`read_fan` reads, or a streamed ``.jsonl`` fan."""
+    from ..secondary.fan_stream import is_stream_file, plain_fan_from_stream
+
+    return plain_fan_from_stream(path) if is_stream_file(path) else read_fan(path)
+
+
 def run_verify(args: argparse.Namespace) -> int:
-    fan_file = read_fan(args.fan)
+    fan_file = read_any_fan(args.fan)
     support = fan_file.support if args.support is None else args.support
     report = verify(fan_file.fan, support=None if support == "none" else support)
     if args.json:
@@ -51,7 +58,7 @@ def run_verify(args: argparse.Namespace) -> int:
 
 
 def run_polytopal(args: argparse.Namespace) -> int:
-    fan = read_fan(args.fan).fan
+    fan = read_any_fan(args.fan).fan
     if args.check:
         try:
             data = json.loads(Path(args.check).read_text())

@@ -36,7 +36,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import IO, Any, Iterator
+from typing import IO, TYPE_CHECKING, Any, Iterator
 
 from .. import __version__
 from ..errors import FormatError
@@ -45,9 +45,22 @@ from ..surface.triangulation import DecoratedTriangulation
 from .reverse_search import ConeRecord, FaceCounter, assemble_fan
 from .traversal import SurfaceFan
 
+if TYPE_CHECKING:  # pragma: no cover
+    from ..polyhedra.fan_formats import FanFile
+
 STREAM_FORMAT = "hyperfan-fan-stream/1"
 
-__all__ = ["STREAM_FORMAT", "header", "dump_line", "read_stream", "fan_from_stream", "stream_summary", "write_stream"]
+__all__ = [
+    "STREAM_FORMAT",
+    "header",
+    "dump_line",
+    "is_stream_file",
+    "read_stream",
+    "fan_from_stream",
+    "plain_fan_from_stream",
+    "stream_summary",
+    "write_stream",
+]
 
 
 def header(surface: DecoratedTriangulation, root_point: tuple[int, ...]) -> dict[str, Any]:
@@ -112,6 +125,38 @@ def read_stream(path: str | Path, require_end: bool = True) -> tuple[dict[str, A
             raise FormatError(f"{path}: no end line: the fan is incomplete (resume the run from its checkpoint)")
 
     return head, records()
+
+
+def is_stream_file(path: str | Path) -> bool:
+    """Whether the file's first line is a ``hyperfan-fan-stream/1`` header."""
+    try:
+        with Path(path).open() as handle:
+            first = handle.readline()
+    except (OSError, UnicodeDecodeError):
+        return False
+    if STREAM_FORMAT not in first:
+        return False
+    try:
+        head = json.loads(first)
+    except json.JSONDecodeError:
+        return False
+    return isinstance(head, dict) and head.get("format") == STREAM_FORMAT
+
+
+def plain_fan_from_stream(path: str | Path) -> "FanFile":
+    """The maximal cones of a complete streamed fan file as a plain
+    :class:`~hyperfan.polyhedra.fan.Fan` (rays sorted, support the orthant), for
+    ``hyperfan verify`` and ``hyperfan polytopal``: one pass, one line at a time."""
+    from ..polyhedra.fan import Fan
+    from ..polyhedra.fan_formats import FanFile
+
+    head, records = read_stream(path)
+    ray_index: dict[tuple[int, ...], int] = {}
+    cones = [[ray_index.setdefault(tuple(r), len(ray_index)) for r in record.rays] for record in records]
+    order = sorted(ray_index, key=lambda r: r)
+    new = {ray_index[r]: i for i, r in enumerate(order)}
+    fan = Fan(order, [[new[i] for i in cone] for cone in cones], ambient_dim=head["ambient_dim"])
+    return FanFile(fan, "orthant", "hyperfan-stream")
 
 
 def fan_from_stream(path: str | Path, seconds: float = 0.0, backend: Any = None) -> SurfaceFan:

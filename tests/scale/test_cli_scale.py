@@ -59,6 +59,24 @@ def test_streamed_output_and_resume(tmp_path, capsys):
     assert fan_from_stream(tmp_path / "b.jsonl").cone_sets() == fan_from_stream(out).cone_sets()
 
 
+def test_verify_and_polytopal_read_streamed_fans(tmp_path, capsys):
+    out = tmp_path / "fan.jsonl"
+    assert main(["fan", TETRAHEDRON, "--quiet", "--jobs", "2", "-o", str(out)]) == 0
+    capsys.readouterr()
+    assert main(["verify", str(out)]) == 0
+    assert "valid" in capsys.readouterr().out.lower()
+    assert main(["polytopal", str(out)]) == 0
+    # a stream with one cone dropped no longer covers the orthant
+    lines = out.read_text().splitlines(keepends=True)
+    broken = tmp_path / "broken.jsonl"
+    broken.write_text(lines[0] + "".join(lines[2:-1]) + json.dumps({"end": True, "maximal_cones": len(lines) - 3}) + "\n")
+    assert main(["verify", str(broken)]) == 1
+    # and an incomplete stream is refused, not verified
+    (tmp_path / "cut.jsonl").write_text("".join(lines[:-1]))
+    assert main(["verify", str(tmp_path / "cut.jsonl")]) == 2
+    assert "incomplete" in capsys.readouterr().err
+
+
 def test_orbit_representatives(tmp_path, capsys):
     out = tmp_path / "orbits.json"
     assert main(["fan", TETRAHEDRON, "--quiet", "--symmetry", "--orbits", "-o", str(out)]) == 0
