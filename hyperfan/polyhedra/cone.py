@@ -202,6 +202,15 @@ class Cone:
         incidences = [frozenset(i for i in range(len(self.rays)) if m >> i & 1) for m in maximal]
         return tuple(sorted(zip(normals, incidences)))
 
+    def compact(self) -> None:
+        """Free what was kept only to find the facets (the candidate inequalities, their
+        incidences, the facet points and masks), for long traversals holding many cones.
+        The cone, its rays, facets and incidences stay; the facets become the candidates."""
+        self._candidates = self.facets
+        self._candidate_masks = None
+        for derived in ("facet_interior_points", "facet_masks"):
+            self.__dict__.pop(derived, None)
+
     def _tight_masks(self) -> list[int]:
         masks = []
         for values in products(self._candidates, self.rays):

@@ -20,7 +20,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Iterable
 
-__all__ = ["FaceLattice", "build_face_lattice", "cone_faces", "fan_faces"]
+__all__ = ["FaceLattice", "build_face_lattice", "cone_faces", "fan_faces", "fan_f_vector"]
 
 
 @dataclass(frozen=True)
@@ -95,36 +95,92 @@ def fan_faces(
     of a cone ``C`` are the maximal sets among ``G & F`` (``F`` a facet of ``C``) other than
     ``G``, whichever cone containing ``G`` is used, and a face whose rays are independent
     (as many as its dimension above ``bottom_dim``) is simplicial: its facets drop one ray
-    each.  Dimensions drop by one at each cover, so no rank is computed.  Cost: (number of
-    faces) x (facets of a cone containing each) intersections of small sets.  Faces below
-    dimension ``lowest`` (default ``bottom_dim``) are not listed.
+    each.  Dimensions drop by one at each cover, so no rank is computed.  Each face is
+    worked on as a bit mask over the rays of one cone containing it (small integers) and
+    named by its set of global ray indices only to meet it again from another cone.  Cost:
+    (number of faces) x (facets of a cone containing each) intersections of bit masks.
+    Faces below dimension ``lowest`` (default ``bottom_dim``) are not listed.
 
     Returns face -> dimension and, with ``covers=True``, face -> the faces it covers.
     """
-    lowest = bottom_dim if lowest is None else lowest
-    pending: dict[int, dict[frozenset[int], list[frozenset[int]]]] = {}  # dim -> face -> facets of a cone having it
-    for rays, dim, facets in cones:
-        pending.setdefault(dim, {}).setdefault(frozenset(rays), [frozenset(f) for f in facets])
     dims: dict[frozenset[int], int] = {}
     below_of: dict[frozenset[int], set[frozenset[int]]] = {}
+
+    def visit(face: frozenset[int], dim: int, children: list[frozenset[int]] | None) -> None:
+        dims[face] = dim
+        if covers and children is not None:
+            below_of[face] = set(children)
+
+    _walk_faces(cones, bottom_dim, bottom_dim if lowest is None else lowest, visit, covers)
+    return dims, below_of
+
+
+def fan_f_vector(cones: Iterable[tuple[Iterable[int], int, Iterable[Iterable[int]]]], bottom_dim: int, lowest: int) -> dict[int, int]:
+    """The number of faces of each dimension ``>= lowest`` (see :func:`fan_faces`), holding
+    only two dimensions' faces at a time: what a fan of 10^5 cones and 10^7 faces needs."""
+    counts: dict[int, int] = {}
+
+    def visit(face: frozenset[int], dim: int, children: list[frozenset[int]] | None) -> None:
+        counts[dim] = counts.get(dim, 0) + 1
+
+    _walk_faces(cones, bottom_dim, lowest, visit, False)
+    return counts
+
+
+def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool) -> None:
+    hosts: list[tuple[tuple[int, ...], list[int]]] = []  # per cone: its global ray indices, its facets as local masks
+    pending: dict[int, dict[frozenset[int], tuple[int, int]]] = {}  # dim -> face -> (host, local mask)
+    for rays, dim, facets in cones:
+        ids = tuple(rays)
+        local = {r: i for i, r in enumerate(ids)}
+        masks = []
+        for f in facets:
+            m = 0
+            for r in f:
+                m |= 1 << local[r]
+            masks.append(m)
+        face = frozenset(ids)
+        if face not in pending.get(dim, ()):
+            hosts.append((ids, masks))
+            pending.setdefault(dim, {})[face] = (len(hosts) - 1, (1 << len(ids)) - 1)
     for dim in range(max(pending, default=lowest), lowest - 1, -1):
         level = pending.pop(dim, {})
         following = pending.setdefault(dim - 1, {})
-        for face, facets in level.items():
-            if face in dims:
-                continue  # a face of a lower-dimensional maximal cone met again
-            dims[face] = dim
+        for face, (host, mask) in level.items():
             if dim == lowest:
+                visit(face, dim, None)
                 continue
-            if len(face) == dim - bottom_dim:
-                below = [face.difference((r,)) for r in face]
+            ids, facets = hosts[host]
+            children = []
+            if mask.bit_count() == dim - bottom_dim:  # simplicial: drop one ray
+                rest = mask
+                while rest:
+                    low = rest & -rest
+                    rest ^= low
+                    child = face.difference((ids[low.bit_length() - 1],))
+                    following.setdefault(child, (host, mask ^ low))
+                    children.append(child)
             else:
-                below = []
-                for c in sorted({face & f for f in facets} - {face}, key=len, reverse=True):
-                    if not any(c <= b for b in below):
+                below: list[int] = []
+                need = dim - 1 - bottom_dim  # a facet of the face spans dim - 1: at least that many rays
+                meets = {m for m in (mask & f for f in facets) if m != mask and m.bit_count() >= need}
+                for c in sorted(meets, key=int.bit_count, reverse=True):
+                    for b in below:
+                        if c & b == c:
+                            break
+                    else:
                         below.append(c)
-            if covers:
-                below_of[face] = set(below)
-            for c in below:
-                following.setdefault(c, facets)
-    return dims, below_of
+                for c in below:
+                    child = face.difference([ids[i] for i in _indices(mask ^ c)])  # usually a ray or two fewer
+                    following.setdefault(child, (host, c))
+                    children.append(child)
+            visit(face, dim, children if with_children else None)
+
+
+def _indices(mask: int) -> list[int]:
+    out = []
+    while mask:
+        low = mask & -mask
+        out.append(low.bit_length() - 1)
+        mask ^= low
+    return out

@@ -33,7 +33,7 @@ from typing import Callable, Optional
 from ..errors import InternalError
 from ..gc_pause import paused_garbage_collector
 from ..polyhedra.cone import Cone
-from ..polyhedra.face_lattice import fan_faces
+from ..polyhedra.face_lattice import fan_f_vector, fan_faces
 from ..surface.delaunay import PerturbedWeight, delaunay_with_forms, flip_to_delaunay
 from ..surface.triangulation import DecoratedTriangulation, half_edge_label
 from .triangulation_cone import TriangulationCone
@@ -124,17 +124,24 @@ class SurfaceFan:
     def faces(self) -> dict[frozenset[int], int]:
         """Every non-zero cone of the fan, as a set of ray indices, with its dimension (each
         face once, top down from the maximal cones' facets: :func:`fan_faces`)."""
-        cones = ((c.ray_indices, self.ambient_dim, [f.rays for f in c.facets]) for c in self.maximal_cones)
         with paused_garbage_collector():
-            return fan_faces(cones, 0, lowest=1)[0]
+            return fan_faces(self._cones_for_faces(), 0, lowest=1)[0]
 
     @cached_property
     def f_vector(self) -> tuple[int, ...]:
-        """Numbers of cones of dimension 1, 2, ..., n (the zero cone left out, as polymake does)."""
-        counts = [0] * self.ambient_dim
-        for dim in self.faces.values():
-            counts[dim - 1] += 1
-        return tuple(counts)
+        """Numbers of cones of dimension 1, 2, ..., n (the zero cone left out, as polymake does),
+        counted without holding every face (:func:`fan_f_vector`)."""
+        if "faces" in self.__dict__:
+            counts = [0] * self.ambient_dim
+            for dim in self.faces.values():
+                counts[dim - 1] += 1
+            return tuple(counts)
+        with paused_garbage_collector():
+            by_dim = fan_f_vector(self._cones_for_faces(), 0, 1)
+        return tuple(by_dim.get(d, 0) for d in range(1, self.ambient_dim + 1))
+
+    def _cones_for_faces(self):
+        return ((c.ray_indices, self.ambient_dim, [f.rays for f in c.facets]) for c in self.maximal_cones)
 
     def boundary_facets(self) -> list[frozenset[int]]:
         """Facets of maximal cones that lie in the orthant's boundary."""
@@ -221,7 +228,9 @@ def _secondary_fan(surface: DecoratedTriangulation, progress: ProgressCallback |
     found: list[TriangulationCone] = []
     ray_lists: list[tuple[int, ...]] = []
     index_of: dict[tuple, int] = {}
-    owners: dict[frozenset[int], list[int]] = {}  # facet (global ray set) -> known cones having it
+    # facet (global ray set) -> (that set, the known cones having it): one set object per facet
+    owners: dict[frozenset[int], tuple[frozenset[int], list[int]]] = {}
+    facet_keys: list[list[frozenset[int]]] = []  # per cone, its facets' global ray sets
     queue: deque[int] = deque()
 
     def discover(tc: TriangulationCone) -> int:
@@ -230,11 +239,15 @@ def _secondary_fan(surface: DecoratedTriangulation, progress: ProgressCallback |
         index_of[tc.cone.key] = index
         rays = tuple(ray_index.setdefault(r, len(ray_index)) for r in tc.cone.rays)
         ray_lists.append(rays)
+        keys = []
         for local in tc.cone.facet_incidences:
-            having = owners.setdefault(frozenset(rays[j] for j in local), [])
+            key = frozenset(rays[j] for j in local)
+            key, having = owners.setdefault(key, (key, []))
+            keys.append(key)
             having.append(index)
             if len(having) > 2:
                 raise InternalError("three maximal cones share a facet: the cones found do not form a fan")
+        facet_keys.append(keys)
         queue.append(index)
         return index
 
@@ -246,12 +259,12 @@ def _secondary_fan(surface: DecoratedTriangulation, progress: ProgressCallback |
         cone = tc.cone
         records = []
         for i, normal in enumerate(cone.facets):
-            rays = frozenset(ray_lists[current][j] for j in cone.facet_incidences[i])
+            rays = facet_keys[current][i]
             weak = tc.weakly_delaunay_on_facet(i)
             if tc.facet_in_orthant_boundary(i):
                 records.append(FanFacet(rays, normal, None, weak))
                 continue
-            others = [c for c in owners[rays] if c != current]
+            others = [c for c in owners[rays][1] if c != current]
             if others and not cross_every_facet:
                 records.append(FanFacet(rays, normal, others[0], weak))  # crossed from the other side
                 continue
@@ -270,12 +283,15 @@ def _secondary_fan(surface: DecoratedTriangulation, progress: ProgressCallback |
                 if others:
                     raise InternalError("crossing a facet reached a new cone, but a known cone already has that facet")
                 neighbour = discover(other)
-                if current not in owners[rays]:
+                if current not in owners[rays][1]:
                     raise InternalError("the cone across a facet does not have that facet as a facet")
             records.append(FanFacet(rays, normal, neighbour, weak, tuple(flips)))
         facets.append(records)
+        tc.release_crossing_data()
         if progress is not None:
             progress(len(facets), len(found))
+    owners.clear()
+    index_of.clear()
     return _canonical_fan(surface, found, ray_lists, facets, ray_index, time.perf_counter() - started)
 
 
@@ -300,18 +316,29 @@ def _canonical_fan(surface, found, ray_lists, facets, ray_index, seconds) -> Sur
     cone_order = sorted(range(len(found)), key=lambda i: cone_keys[i])
     new_cone = {old: new for new, old in enumerate(cone_order)}
     cones = []
+    renamed: dict[frozenset[int], frozenset[int]] = {}  # one set object per facet, shared by its two cones
     for old in cone_order:
         tc = found[old]
         local_to_global = tuple(new_of_old[i] for i in ray_lists[old])
+        old_facets, facets[old] = facets[old], []  # freed as we go
         records = [
             FanFacet(
-                frozenset(new_of_old[i] for i in f.rays),
+                _renamed(renamed, f.rays, new_of_old),
                 f.normal,
                 None if f.neighbour is None else new_cone[f.neighbour],
                 f.weakly_delaunay,
                 f.flip_sequence,
             )
-            for f in facets[old]
+            for f in old_facets
         ]
         cones.append(FanCone(tc.cone, local_to_global, tc.triangulation, tc.trivial_edges, records))
     return SurfaceFan(surface, rays, cones, seconds)
+
+
+def _renamed(renamed: dict[frozenset[int], frozenset[int]], rays: frozenset[int], new_of_old: dict[int, int]) -> frozenset[int]:
+    """``rays`` renumbered; the second time a facet's set is asked for (its other cone), the
+    same object as the first, and forgotten."""
+    if rays in renamed:
+        return renamed.pop(rays)
+    result = renamed[rays] = frozenset(new_of_old[i] for i in rays)
+    return result

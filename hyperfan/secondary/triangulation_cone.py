@@ -82,6 +82,17 @@ class TriangulationCone:
         everything = (1 << len(self.cone.rays)) - 1
         return tuple(e for e, mask in enumerate(self.edge_masks) if facet & mask == facet and mask != everything)
 
+    def release_crossing_data(self) -> None:
+        """Free what only crossing this cone's facets needs (the edge forms, their integer
+        versions and incidences, the cone's candidate inequalities) once all its facets are
+        crossed; the triangulation, the cone, its facets and the trivial edges stay."""
+        self.trivial_edges, self.weakly_delaunay_on_cone  # computed from the forms, kept
+        self.cone.compact()
+        self.forms = ()
+        for derived in ("integer_forms", "edge_masks"):
+            self.__dict__.pop(derived, None)
+        self.__dict__["_cone_and_edge_masks"] = (self.cone, ())
+
     def facet_in_orthant_boundary(self, index: int) -> bool:
         """Whether the facet lies in a coordinate hyperplane ``w_v = 0``."""
         return 0 in self.cone.facet_interior_point(index)

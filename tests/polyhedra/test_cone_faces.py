@@ -81,7 +81,11 @@ def test_fan_faces_of_a_surface_fan_against_brute_force(punctures):
 
     fan = secondary_fan(sphere(punctures))
     cones = [(c.ray_indices, fan.rays, [f.rays for f in c.facets]) for c in fan.maximal_cones]
-    assert fan.faces == brute_force_faces(cones)
+    expected = brute_force_faces(cones)
+    counted = fan.f_vector  # first, so counted level by level without the dictionary of faces
+    assert "faces" not in fan.__dict__
+    assert counted == tuple(sum(1 for d in expected.values() if d == k) for k in range(1, punctures + 1))
+    assert fan.faces == expected
 
 
 def test_fan_faces_of_a_non_simplicial_non_pure_fan():

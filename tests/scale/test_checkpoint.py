@@ -37,7 +37,9 @@ def _command(surface_file, checkpoint, *extra):
 
 @pytest.mark.parametrize("seed, jobs", [(1, 1), (2, 2)])
 def test_a_run_killed_at_a_random_moment_resumes_to_the_same_fan(tmp_path, seed, jobs):
-    surface_file = ROOT / "examples" / "sphere5.json"
+    # the 6-punctured sphere: its run (3-5 s) is long enough to be killed in the middle; the
+    # 5-punctured sphere's often finished before the random moment came
+    surface_file = ROOT / "examples" / "sphere6.json"
     checkpoint = tmp_path / "run.ckpt"
     rng = random.Random(seed)
     env = dict(os.environ, PYTHONPATH=str(ROOT))
@@ -69,7 +71,7 @@ def test_a_run_killed_at_a_random_moment_resumes_to_the_same_fan(tmp_path, seed,
     resumed = fan_from_stream(stream_path_of(checkpoint))
     _same(resumed, secondary_fan(read_surface(surface_file)))
     data = json.loads((tmp_path / "fan.json").read_text())
-    assert len(data["maximal_cones"]) == 286
+    assert len(data["maximal_cones"]) == 1494
 
 
 class _Stop(Exception):
