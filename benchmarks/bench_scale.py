@@ -31,6 +31,7 @@ Usage (from the repository root)::
     python3 benchmarks/bench_scale.py                    # everything; 10-40 minutes, depending on the load
     python3 benchmarks/bench_scale.py --quick            # sphere6 and the generic 5-punctured sphere
     python3 benchmarks/bench_scale.py --surfaces sphere7 --modes symmetry,plain
+    python3 benchmarks/bench_scale.py --surfaces sphere8 --modes plain,symmetry   # 148,700 cones; ~20 minutes
 
 Results go to ``benchmarks/results/scale.json`` and ``benchmarks/results/scale.md``.
 """
@@ -76,6 +77,7 @@ def surfaces() -> dict[str, tuple[str, object]]:
     return {
         "sphere6": ("sphere, 6 punctures (octahedron), lengths 1", lambda: library.sphere(6)),
         "sphere7": ("sphere, 7 punctures (pentagonal bipyramid), lengths 1", lambda: library.sphere(7)),
+        "sphere8": ("sphere, 8 punctures (hexagonal bipyramid), lengths 1: 148,700 cones", lambda: library.sphere(8)),
         "sphere5_generic": (
             "sphere, 5 punctures (bipyramid), generic lengths (seed 5)",
             lambda: library.sphere(5, lengths=_generic_lengths(9, 5)),
@@ -160,13 +162,14 @@ def markdown(results: dict[str, object]) -> str:
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="sphere6 and the generic 5-punctured sphere only")
-    parser.add_argument("--surfaces", help="comma-separated names (" + ", ".join(surfaces()) + ")")
+    parser.add_argument("--surfaces", help="comma-separated names (" + ", ".join(surfaces()) + "; sphere8 only when named)")
     parser.add_argument("--modes", default=",".join(DEFAULT_MODES), help="comma-separated, from " + ", ".join(MODES))
     parser.add_argument("--timeout", type=float, default=1800.0, help="seconds per run (default 1800)")
     parser.add_argument("--output", default=str(RESULTS / "scale.json"))
     args = parser.parse_args()
     catalogue = surfaces()
-    names = args.surfaces.split(",") if args.surfaces else (["sphere6", "sphere5_generic"] if args.quick else list(catalogue))
+    everyday = [name for name in catalogue if name != "sphere8"]  # sphere8 (the 10^5-cone target) only when named
+    names = args.surfaces.split(",") if args.surfaces else (["sphere6", "sphere5_generic"] if args.quick else everyday)
     modes = args.modes.split(",")
     for m in modes:
         if m not in MODES:
