@@ -32,14 +32,14 @@ from hyperfan.surface.library import sphere  # noqa: E402
 PHASES = [
     ("whole traversal (secondary_fan)", "secondary/traversal.py", "secondary_fan"),
     ("flip algorithm (perturbed flips to the next cone)", "surface/delaunay.py", "flip_to_delaunay delaunay_with_forms"),
-    ("cone of a triangulation (TriangulationCone.cone)", "secondary/triangulation_cone.py", "cone"),
-    ("facets of cones (Cone._facet_data)", "polyhedra/cone.py", "_facet_data"),
+    ("cone of a triangulation (double description, incidences)", "polyhedra/cone.py", "in_orthant_with_incidences"),
+    ("  Motzkin steps", "polyhedra/double_description.py", "add_inequality"),
+    ("facets of cones (Cone._facet_data, from the zero sets)", "polyhedra/cone.py", "_facet_data"),
     ("neighbour checks (_check_neighbour)", "secondary/traversal.py", "_check_neighbour"),
     ("weakly Delaunay edges per facet", "secondary/triangulation_cone.py", "weakly_delaunay_on_facet"),
+    ("registering new cones (discover)", "secondary/traversal.py", "discover"),
     ("canonical numbering (_canonical_fan)", "secondary/traversal.py", "_canonical_fan"),
-    ("f-vector (SurfaceFan.faces: face lattices of the cones)", "secondary/traversal.py", "faces"),
-    ("face lattice of one cone (face_lattice.cone_faces)", "polyhedra/face_lattice.py", "cone_faces"),
-    ("exact ranks (linalg.rank)", "numbers/linalg.py", "rank"),
+    ("f-vector (fan_f_vector: each face of the fan once)", "polyhedra/face_lattice.py", "fan_f_vector"),
 ]
 
 
@@ -57,7 +57,7 @@ def run(punctures: int) -> None:
     profiler.disable()
     stats = pstats.Stats(profiler)
     total = sum(v[3] for k, v in stats.stats.items() if k[2] == "secondary_fan") + sum(
-        v[3] for k, v in stats.stats.items() if k[2] == "faces"
+        v[3] for k, v in stats.stats.items() if k[2] == "fan_f_vector"
     )
 
     out = io.StringIO()
