@@ -470,12 +470,10 @@ def assemble_fan(
         local_to_global = tuple(index[r] for r in rec.rays)
         cones.append(FanCone(_cone_of(rec, n), local_to_global, triangulation, rec.removed_edges, facet_records))
     fan = SurfaceFan(surface, ray_set, cones, seconds)
-    counter = FaceCounter(n)
-    for rec in records if orbits is None else orbits[0]:
-        counter.add(rec, () if orbits is None else orbits[1])
-    if check and counter.cones != len(records):
-        raise InternalError("the orbits of the representatives are not the cones assembled")
-    fan.f_vector = counter.f_vector()  # precomputes the cached f-vector, leanly (see FaceCounter)
+    if check and orbits is not None:
+        covered = sum(len({tuple(sorted(act(sigma, r) for r in rec.rays)) for sigma in orbits[1]}) for rec in orbits[0])
+        if covered != len(records):
+            raise InternalError("the orbits of the representatives are not the cones assembled")
     return fan
 
 
