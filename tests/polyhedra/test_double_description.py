@@ -24,6 +24,15 @@ def test_random_surface_cones_agree_with_cdd(seed):
         assert fast == reference
         assert fast.facets == reference.facets
         assert fast.facet_incidences == reference.facet_incidences
+        # the incidences of each inequality, from the zero sets, against scalar products
+        cone, masks = Cone.in_orthant_with_incidences(forms, t.num_punctures)
+        assert masks == tuple(sum(1 << i for i, r in enumerate(cone.rays) if not sum(a * x for a, x in zip(f, r))) for f in forms)
+        # a compacted cone (what long traversals keep) is the same cone with the same faces
+        facets, lattice = cone.facets, cone.face_lattice
+        cone.compact()
+        assert cone == reference and cone.facets == facets
+        assert [cone.facet_cone(i) for i in range(len(facets))] == [reference.facet_cone(i) for i in range(len(facets))]
+        assert [cone.face_cone(f) for f in lattice.faces] == [reference.face_cone(f) for f in lattice.faces]
         flippable = [e for e in range(t.num_edges) if t.is_flippable(e)]
         t = t.flip(flippable[(seed + step) % len(flippable)])
 
