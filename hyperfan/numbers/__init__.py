@@ -37,10 +37,10 @@ from typing import Any, Callable, Iterable, Sequence
 
 import flint
 
+from ..errors import NumberError
+
 if hasattr(sys, "set_int_max_str_digits"):  # Python >= 3.11 (and 3.10.7+): see the docstring
     sys.set_int_max_str_digits(0)
-
-from ..errors import NumberError
 
 __all__ = [
     "Backend",

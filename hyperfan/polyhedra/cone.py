@@ -24,19 +24,17 @@ True
 from __future__ import annotations
 
 from functools import cached_property
-from typing import TYPE_CHECKING, Any, Iterable, Sequence
+from typing import Any, Iterable, Sequence
 
 from ..errors import InputError
 from ..numbers import dot, primitive_integer_vector
 from ..numbers.linalg import canonical_basis, kernel, products, project_orthogonally, rank
 from .double_description import orthant_double_description
+from .face_lattice import FaceLattice, bit_indices, build_face_lattice, cone_faces
 
 IntVector = tuple[int, ...]
 
 __all__ = ["Cone"]
-
-if TYPE_CHECKING:  # pragma: no cover
-    from .face_lattice import FaceLattice
 
 
 def _integer_vectors(vectors: Iterable[Sequence[Any]], ambient_dim: int | None, what: str) -> tuple[list[IntVector], int | None]:
@@ -141,11 +139,8 @@ class Cone:
         order = sorted(range(len(rays)), key=rays.__getitem__)
         constraint_masks = [0] * (n + len(nonzero))  # bit j < n: w_j >= 0; bit n + k: nonzero[k]
         for new, old in enumerate(order):
-            z = zero_sets[old]
-            while z:
-                low = z & -z
-                constraint_masks[low.bit_length() - 1] |= 1 << new
-                z ^= low
+            for constraint in bit_indices(zero_sets[old]):
+                constraint_masks[constraint] |= 1 << new
         everything = (1 << len(rays)) - 1
         form_masks = constraint_masks[n:]
         unit = [tuple(int(i == j) for j in range(n)) for i in range(n)]
@@ -199,7 +194,7 @@ class Cone:
             if not any(tight & m == tight for m in maximal):
                 maximal.append(tight)
         normals = project_orthogonally([normal_of[m] for m in maximal], self.equations)
-        incidences = [frozenset(i for i in range(len(self.rays)) if m >> i & 1) for m in maximal]
+        incidences = [frozenset(bit_indices(m)) for m in maximal]
         return tuple(sorted(zip(normals, incidences)))
 
     def compact(self) -> None:
@@ -305,7 +300,7 @@ class Cone:
         return Cone([self.rays[i] for i in sorted(indices)], self.lineality, candidates, self.ambient_dim)
 
     @cached_property
-    def face_lattice(self) -> "FaceLattice":
+    def face_lattice(self) -> FaceLattice:
         """Every face (the minimal one, ``{0}`` or the lineality space, is the empty ray set) with
         its dimension and covering relations, built once from the ray-facet incidences.
 
@@ -313,8 +308,6 @@ class Cone:
         >>> square.face_lattice.f_vector
         (1, 4, 4, 1)
         """
-        from .face_lattice import build_face_lattice, cone_faces
-
         everything = frozenset(range(len(self.rays)))
         return build_face_lattice(*cone_faces(everything, self.dim, self.facet_incidences, self.lineality_dim))
 

@@ -20,7 +20,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Iterable
 
-__all__ = ["FaceLattice", "build_face_lattice", "cone_faces", "fan_faces", "fan_f_vector"]
+__all__ = ["FaceLattice", "bit_indices", "build_face_lattice", "cone_faces", "fan_faces", "fan_f_vector"]
 
 
 @dataclass(frozen=True)
@@ -153,12 +153,9 @@ def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool)
             ids, facets = hosts[host]
             children = []
             if mask.bit_count() == dim - bottom_dim:  # simplicial: drop one ray
-                rest = mask
-                while rest:
-                    low = rest & -rest
-                    rest ^= low
-                    child = face.difference((ids[low.bit_length() - 1],))
-                    following.setdefault(child, (host, mask ^ low))
+                for i in bit_indices(mask):
+                    child = face.difference((ids[i],))
+                    following.setdefault(child, (host, mask ^ (1 << i)))
                     children.append(child)
             else:
                 below: list[int] = []
@@ -171,13 +168,18 @@ def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool)
                     else:
                         below.append(c)
                 for c in below:
-                    child = face.difference([ids[i] for i in _indices(mask ^ c)])  # usually a ray or two fewer
+                    child = face.difference([ids[i] for i in bit_indices(mask ^ c)])  # usually a ray or two fewer
                     following.setdefault(child, (host, c))
                     children.append(child)
             visit(face, dim, children if with_children else None)
 
 
-def _indices(mask: int) -> list[int]:
+def bit_indices(mask: int) -> list[int]:
+    """The positions of the set bits of ``mask``, lowest first.
+
+    >>> bit_indices(0b101100)
+    [2, 3, 5]
+    """
     out = []
     while mask:
         low = mask & -mask

@@ -28,8 +28,8 @@ the last line, only in a complete file
 A file without the end line is incomplete (a run still going, or killed: its checkpoint
 can resume it).  :func:`read_stream` checks the header and, by default, the end line;
 :func:`fan_from_stream` builds the :class:`~hyperfan.secondary.traversal.SurfaceFan`;
-:func:`stream_summary` counts cones, rays and the f-vector in one pass, holding only the
-set of faces (as sets of ray indices), never the cones' triangulations.
+:func:`stream_summary` counts cones, rays and the f-vector in one pass, holding each cone's
+rays and facets as small integers, never the cones' triangulations.
 """
 
 from __future__ import annotations
@@ -42,7 +42,8 @@ from .. import __version__
 from ..errors import FormatError
 from ..surface.formats import from_data, to_data
 from ..surface.triangulation import DecoratedTriangulation
-from .reverse_search import ConeRecord, FaceCounter, assemble_fan
+from ..polyhedra.face_lattice import fan_f_vector
+from .reverse_search import ConeRecord, assemble_fan
 from .traversal import SurfaceFan
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -153,7 +154,7 @@ def plain_fan_from_stream(path: str | Path) -> "FanFile":
     head, records = read_stream(path)
     ray_index: dict[tuple[int, ...], int] = {}
     cones = [[ray_index.setdefault(tuple(r), len(ray_index)) for r in record.rays] for record in records]
-    order = sorted(ray_index, key=lambda r: r)
+    order = sorted(ray_index)
     new = {ray_index[r]: i for i, r in enumerate(order)}
     fan = Fan(order, [[new[i] for i in cone] for cone in cones], ambient_dim=head["ambient_dim"])
     return FanFile(fan, "orthant", "hyperfan-stream")
@@ -181,13 +182,18 @@ def write_stream(path: str | Path, surface: DecoratedTriangulation, root_point: 
 
 
 def stream_summary(path: str | Path) -> dict[str, Any]:
-    """Maximal cones, rays and f-vector of a streamed fan file, in one pass.
+    """Maximal cones, rays and f-vector of a streamed fan file, in one pass over it.
 
-    Memory: the set of all faces of the fan as sorted tuples of ray indices (for the
-    6-punctured sphere about 28 thousand faces), plus one cone at a time.
+    Memory: per cone its global ray indices and facets as small integers (not its
+    triangulation), and while counting (:func:`~hyperfan.polyhedra.face_lattice.fan_f_vector`)
+    the faces of two dimensions at a time.
     """
     head, records = read_stream(path)
-    counter = FaceCounter(head["ambient_dim"])
+    n = head["ambient_dim"]
+    ray_index: dict[tuple[int, ...], int] = {}
+    cones = []
     for record in records:
-        counter.add(record)
-    return {"maximal cones": counter.cones, "rays": len(counter.ray_index), "f_vector": counter.f_vector()}
+        ids = [ray_index.setdefault(tuple(r), len(ray_index)) for r in record.rays]
+        cones.append((ids, n, [[ids[j] for j in local] for _, local, *_ in record.facets]))
+    by_dim = fan_f_vector(cones, 0, 1)
+    return {"maximal cones": len(cones), "rays": len(ray_index), "f_vector": tuple(by_dim.get(d, 0) for d in range(1, n + 1))}

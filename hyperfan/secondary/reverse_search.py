@@ -79,7 +79,6 @@ from ..polyhedra.cone import Cone
 from ..surface.delaunay import PerturbedWeight, flip_to_delaunay
 from ..surface.formats import from_data, to_data
 from ..numbers import get_backend
-from ..numbers.linalg import rank
 from ..surface.triangulation import DecoratedTriangulation, parse_cycles
 from .traversal import FanCone, FanFacet, SurfaceFan, _check_neighbour, first_maximal_cone
 from .triangulation_cone import TriangulationCone
@@ -93,8 +92,6 @@ __all__ = [
     "reverse_search_fan",
     "assemble_fan",
     "records_of_fan",
-    "record_faces",
-    "FaceCounter",
 ]
 
 IntVector = tuple[int, ...]
@@ -317,67 +314,6 @@ def reverse_search_fan(surface: DecoratedTriangulation, progress: ProgressCallba
         if progress is not None:
             progress(len(records), len(records) + len(stack))
     return assemble_fan(surface, records, time.perf_counter() - started)
-
-
-def record_faces(record: ConeRecord) -> list[tuple[int, ...]]:
-    """Every non-zero face of the record's cone as a sorted tuple of local ray indices
-    (intersections of facets, as bit masks), the cone itself included; no double description."""
-    whole = (1 << len(record.rays)) - 1
-    facets = [sum(1 << j for j in local) for _, local, *_ in record.facets]
-    faces = {whole}
-    frontier = [whole]
-    while frontier:
-        new = []
-        for face in frontier:
-            for facet in facets:
-                meet = face & facet
-                if meet and meet not in faces:
-                    faces.add(meet)
-                    new.append(meet)
-        frontier = new
-    return [tuple(i for i in range(len(record.rays)) if mask >> i & 1) for mask in faces]
-
-
-class FaceCounter:
-    """The f-vector of a fan from its cone records, one record at a time.
-
-    Holds the set of faces as sorted tuples of global ray indices with their dimensions (an
-    exact rank per face, computed once), not the cones: for fans of 10^4-10^5 cones this is
-    far leaner than :attr:`SurfaceFan.faces`, which keeps every cone's face lattice.  With a
-    ``group`` of coordinate permutations mapping the fan to itself, :meth:`add` takes orbit
-    representatives and counts the faces of the whole orbit (dimensions are invariant).
-    """
-
-    def __init__(self, ambient_dim: int):
-        self.ambient_dim = ambient_dim
-        self.ray_index: dict[IntVector, int] = {}
-        self.dims: dict[tuple[int, ...], int] = {}
-        self.cones = 0
-
-    def add(self, record: ConeRecord, group: Sequence[tuple[int, ...]] = ()) -> None:
-        faces = record_faces(record)
-        whole = len(record.rays)
-        dims = [self.ambient_dim if len(face) == whole else None for face in faces]
-        images = [record.rays] if not group else [[act(sigma, r) for r in record.rays] for sigma in group]
-        seen_cones = set()
-        for rays in images:
-            if tuple(sorted(rays)) in seen_cones:
-                continue
-            seen_cones.add(tuple(sorted(rays)))
-            self.cones += 1
-            local = [self.ray_index.setdefault(r, len(self.ray_index)) for r in rays]
-            for k, face in enumerate(faces):
-                key = tuple(sorted([local[i] for i in face]))
-                if key not in self.dims:
-                    if dims[k] is None:
-                        dims[k] = rank([record.rays[i] for i in face])
-                    self.dims[key] = dims[k]
-
-    def f_vector(self) -> tuple[int, ...]:
-        counts = [0] * self.ambient_dim
-        for d in self.dims.values():
-            counts[d - 1] += 1
-        return tuple(counts)
 
 
 @lru_cache(maxsize=4096)

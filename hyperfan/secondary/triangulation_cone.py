@@ -32,14 +32,20 @@ class TriangulationCone:
         # has them); ``near``: a triangulation cone some flips away whose unchanged forms are
         # the very same objects (their integer forms are reused).
         self.triangulation = triangulation
-        self.forms = edge_forms(triangulation) if forms is None else forms
+        if forms is not None:
+            self.__dict__["forms"] = forms
         self._near = near
+
+    @cached_property
+    def forms(self) -> tuple:
+        """The edge forms of the triangulation (exact rationals), in edge order."""
+        return edge_forms(self.triangulation)
 
     @cached_property
     def integer_forms(self) -> tuple[tuple[int, ...], ...]:
         """Each edge form scaled to a primitive integer vector (same half-space)."""
         near, self._near = self._near, None
-        if near is None or len(near.forms) != len(self.forms):
+        if near is None or "integer_forms" not in near.__dict__ or len(near.forms) != len(self.forms):
             return tuple(primitive_integer_vector(f) for f in self.forms)
         return tuple(
             old if f is g else primitive_integer_vector(f) for f, g, old in zip(self.forms, near.forms, near.integer_forms)
@@ -85,13 +91,12 @@ class TriangulationCone:
     def release_crossing_data(self) -> None:
         """Free what only crossing this cone's facets needs (the edge forms, their integer
         versions and incidences, the cone's candidate inequalities) once all its facets are
-        crossed; the triangulation, the cone, its facets and the trivial edges stay."""
+        crossed; the triangulation, the cone, its facets and the trivial edges stay, and what
+        was freed is recomputed from the triangulation if asked for again."""
         self.trivial_edges, self.weakly_delaunay_on_cone  # computed from the forms, kept
         self.cone.compact()
-        self.forms = ()
-        for derived in ("integer_forms", "edge_masks"):
-            self.__dict__.pop(derived, None)
-        self.__dict__["_cone_and_edge_masks"] = (self.cone, ())
+        for derived in ("forms", "integer_forms", "_cone_and_edge_masks", "edge_masks"):
+            self.__dict__.pop(derived, None)  # recomputed from the triangulation if asked for again
 
     def facet_in_orthant_boundary(self, index: int) -> bool:
         """Whether the facet lies in a coordinate hyperplane ``w_v = 0``."""

@@ -50,3 +50,15 @@ def test_standard_cones():
     for t in (tetrahedron(), sphere(6), tetrahedron([1, 2, 3, 4, 5, 6])):
         fast, reference = both(triangulation_cone(t).integer_forms, t.num_punctures)
         assert fast == reference and fast.facets == reference.facets
+
+
+def test_a_released_triangulation_cone_answers_as_before():
+    # The traversal frees a finished cone's crossing data; asking again recomputes it from
+    # the triangulation instead of answering from emptied caches.
+    tc = triangulation_cone(tetrahedron())
+    before = [tc.weakly_delaunay_on_facet(i) for i in range(len(tc.cone.facets))]
+    forms, cone = tc.forms, tc.cone
+    tc.release_crossing_data()
+    assert "forms" not in tc.__dict__ and tc.cone is cone
+    assert [tc.weakly_delaunay_on_facet(i) for i in range(len(tc.cone.facets))] == before
+    assert tc.forms == forms and tc.trivial_edges == ()
