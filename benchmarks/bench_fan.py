@@ -145,10 +145,13 @@ def machine_info() -> dict[str, object]:
 def compile_bytecode() -> None:
     """Write hyperfan's ``.pyc`` files once, as ``pip install`` does.  This machine sets
     ``PYTHONDONTWRITEBYTECODE=1``, so an editable checkout would otherwise recompile every
-    module from source in every run (about 40 ms), which no installed hyperfan does."""
+    module from source in every run (about 40 ms), which no installed hyperfan does.
+    ``force``: compileall judges a ``.pyc`` fresh by the source's modification time in whole
+    seconds, the importer also by its size, so a file edited within a second of the last
+    compilation would otherwise be recompiled from source in every run."""
     import compileall
 
-    compileall.compile_dir(str(ROOT / "hyperfan"), quiet=1)
+    compileall.compile_dir(str(ROOT / "hyperfan"), quiet=1, force=True)
 
 
 def run(args: argparse.Namespace) -> dict[str, object]:

@@ -33,6 +33,7 @@ import math
 import sys
 from fractions import Fraction
 from numbers import Rational
+from operator import mul
 from typing import Any, Callable, Iterable, Sequence
 
 import flint
@@ -273,11 +274,7 @@ def primitive_integer_vector(vector: Iterable[Any]) -> tuple[int, ...]:
 
 def dot(a: Sequence[Any], b: Sequence[Any]) -> Any:
     """Exact scalar product (the result is in whatever field the entries are in)."""
-    total: Any = 0
-    for x, y in zip(a, b):
-        if x and y:
-            total = total + x * y
-    return total
+    return sum(map(mul, a, b))
 
 
 from . import optional_backends  # noqa: E402,F401  (registers gmpy2 and sympy; imports neither)

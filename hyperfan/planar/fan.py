@@ -39,9 +39,9 @@ import math
 import time
 from collections import deque
 from dataclasses import dataclass, field
-from functools import cached_property
 from typing import Any, Callable
 
+from ..cached import cached_property
 from ..errors import InternalError
 from ..gc_pause import paused_garbage_collector
 from ..numbers.linalg import project_orthogonally, rank

@@ -24,9 +24,9 @@ from __future__ import annotations
 
 import math
 from fractions import Fraction
-from functools import cached_property
 from typing import Any, Iterable, Sequence
 
+from ..cached import cached_property
 from ..errors import PointConfigurationError
 from ..numbers import format_rational, get_backend, to_fraction
 from ..numbers.linalg import canonical_basis

@@ -29,9 +29,9 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import cached_property
 from typing import Any, Iterable, Sequence
 
+from ..cached import cached_property
 from ..errors import InputError
 from .points import PointConfiguration
 

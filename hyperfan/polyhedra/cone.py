@@ -23,13 +23,14 @@ True
 
 from __future__ import annotations
 
-from functools import cached_property
+from functools import lru_cache
 from typing import Any, Iterable, Sequence
 
+from ..cached import cached_property
 from ..errors import InputError
 from ..numbers import dot, primitive_integer_vector
 from ..numbers.linalg import canonical_basis, kernel, products, project_orthogonally, rank
-from .double_description import orthant_double_description
+from .double_description import orthant_incidences
 from .face_lattice import FaceLattice, bit_indices, build_face_lattice, cone_faces
 
 IntVector = tuple[int, ...]
@@ -49,6 +50,11 @@ def _integer_vectors(vectors: Iterable[Sequence[Any]], ambient_dim: int | None, 
     return result, ambient_dim
 
 
+@lru_cache(maxsize=None)
+def _unit_vectors(n: int) -> tuple[IntVector, ...]:
+    return tuple(tuple(int(i == j) for j in range(n)) for i in range(n))
+
+
 class Cone:
     """An exact polyhedral cone in R^n; build it with :meth:`from_inequalities` or :meth:`from_rays`."""
 
@@ -62,8 +68,8 @@ class Cone:
     )
 
     def __init__(self, rays: Sequence[IntVector], lineality: Sequence[IntVector], candidates: Sequence[IntVector], ambient_dim: int):
-        # Private: rays and lineality generate the cone; candidates are valid inequalities
-        # among which every facet appears.  Use the class methods.
+        # Private: rays and lineality generate the cone; candidates are valid inequalities,
+        # primitive integer vectors, among which every facet appears.  Use the class methods.
         self.ambient_dim = ambient_dim
         self.lineality: tuple[IntVector, ...] = canonical_basis(lineality, ambient_dim)
         projected = project_orthogonally(rays, self.lineality)
@@ -122,41 +128,42 @@ class Cone:
         return cls.in_orthant_with_incidences(inequalities, ambient_dim)[0]
 
     @classmethod
-    def in_orthant_with_incidences(cls, inequalities: Iterable[Sequence[Any]], ambient_dim: int) -> tuple["Cone", tuple[int, ...]]:
+    def in_orthant_with_incidences(
+        cls, inequalities: Iterable[Sequence[Any]], ambient_dim: int, primitive: bool = False
+    ) -> tuple["Cone", tuple[int, ...]]:
         """:meth:`in_orthant`, and for each inequality the bit mask of the indices of the
         cone's rays at which it vanishes (bit ``i`` for ``rays[i]``), from the double
         description's zero sets: no scalar product is computed again, and the facets come
-        from the same zero sets.
+        from the same zero sets.  ``primitive=True`` promises that the inequalities are
+        already primitive integer tuples of length ``ambient_dim`` (they are not converted).
 
         >>> cone, masks = Cone.in_orthant_with_incidences([(1, -1), (0, 0)], 2)
         >>> cone.rays, masks
         (((1, 0), (1, 1)), (2, 3))
         """
-        ineqs, _ = _integer_vectors(inequalities, ambient_dim, "inequality")
+        ineqs = inequalities if primitive else _integer_vectors(inequalities, ambient_dim, "inequality")[0]
         n = ambient_dim
         nonzero = [a for a in ineqs if any(a)]
-        rays, zero_sets = orthant_double_description(nonzero, n)
-        order = sorted(range(len(rays)), key=rays.__getitem__)
-        constraint_masks = [0] * (n + len(nonzero))  # bit j < n: w_j >= 0; bit n + k: nonzero[k]
-        for new, old in enumerate(order):
-            for constraint in bit_indices(zero_sets[old]):
-                constraint_masks[constraint] |= 1 << new
+        rays, constraint_masks = orthant_incidences(nonzero, n)  # w_0 >= 0, ..., w_{n-1} >= 0, nonzero
         everything = (1 << len(rays)) - 1
         form_masks = constraint_masks[n:]
-        unit = [tuple(int(i == j) for j in range(n)) for i in range(n)]
         cone = cls.__new__(cls)
         cone.ambient_dim = n
         cone.lineality = ()
-        cone.rays = tuple(rays[i] for i in order)  # primitive and distinct already
-        cone._candidates = (*nonzero, *unit)
+        cone.rays = rays  # sorted, primitive and distinct already
+        cone._candidates = (*nonzero, *_unit_vectors(n))
         cone._candidate_masks = (*form_masks, *constraint_masks[:n])
+        if rays and everything not in constraint_masks:
+            # No constraint vanishes on the whole cone, so the sum of its rays satisfies every
+            # one strictly: an interior point (the rank is not needed).
+            cone.__dict__["dim"] = n
         masks = iter(form_masks)
         return cone, tuple(next(masks) if any(a) else everything for a in ineqs)
 
     @classmethod
     def orthant(cls, ambient_dim: int) -> "Cone":
         """The closed positive orthant of R^n."""
-        unit = [tuple(int(i == j) for j in range(ambient_dim)) for i in range(ambient_dim)]
+        unit = _unit_vectors(ambient_dim)
         return cls(unit, [], unit, ambient_dim)
 
     # -- derived data ---------------------------------------------------------------------
@@ -178,10 +185,11 @@ class Cone:
         return kernel([*self.rays, *self.lineality], self.ambient_dim)
 
     @cached_property
-    def _facet_data(self) -> tuple[tuple[IntVector, frozenset[int]], ...]:
-        # Every candidate inequality is valid and every facet is among them, so the rays tight
-        # at a candidate form a face, and the facets are the inclusion-maximal proper ones:
-        # no rank is needed.  (A candidate tight at every ray is an implicit equation.)
+    def _facet_data(self) -> tuple[tuple[IntVector, int], ...]:
+        # (inner normal, bit mask of the rays on the facet), sorted by normal.  Every candidate
+        # inequality is valid and every facet is among them, so the rays tight at a candidate
+        # form a face, and the facets are the inclusion-maximal proper ones: no rank is needed.
+        # (A candidate tight at every ray is an implicit equation.)
         if self.dim == self.lineality_dim:
             return ()  # a linear subspace has no proper faces but itself
         everything = (1 << len(self.rays)) - 1
@@ -193,17 +201,19 @@ class Cone:
         for tight in sorted(normal_of, key=int.bit_count, reverse=True):
             if not any(tight & m == tight for m in maximal):
                 maximal.append(tight)
-        normals = project_orthogonally([normal_of[m] for m in maximal], self.equations)
-        incidences = [frozenset(bit_indices(m)) for m in maximal]
-        return tuple(sorted(zip(normals, incidences)))
+        normals = [normal_of[m] for m in maximal]  # primitive, as every candidate is
+        if self.equations:
+            normals = project_orthogonally(normals, self.equations)
+        return tuple(sorted(zip(normals, maximal)))
 
     def compact(self) -> None:
         """Free what was kept only to find the facets (the candidate inequalities, their
-        incidences, the facet points and masks), for long traversals holding many cones.
-        The cone, its rays, facets and incidences stay; the facets become the candidates."""
+        incidences, the facet points), for long traversals holding many cones.  The cone, its
+        rays, facets and their ray masks stay (incidences are rebuilt from the masks when asked
+        for); the facets become the candidates."""
         self._candidates = self.facets
         self._candidate_masks = None
-        for derived in ("facet_interior_points", "facet_masks"):
+        for derived in ("facet_interior_points", "facet_incidences"):
             self.__dict__.pop(derived, None)
 
     def _tight_masks(self) -> list[int]:
@@ -224,18 +234,18 @@ class Cone:
     @cached_property
     def facet_incidences(self) -> tuple[frozenset[int], ...]:
         """For each facet (in the order of :attr:`facets`), the indices of the rays on it."""
-        return tuple(rays for _, rays in self._facet_data)
+        return tuple(frozenset(bit_indices(mask)) for mask in self.facet_masks)
 
     @cached_property
     def facet_masks(self) -> tuple[int, ...]:
         """:attr:`facet_incidences` as bit masks (bit ``i`` for ``rays[i]``)."""
-        return tuple(sum(1 << i for i in rays) for _, rays in self._facet_data)
+        return tuple(mask for _, mask in self._facet_data)
 
     def facet_cone(self, index: int) -> "Cone":
         """The facet number ``index`` as a cone of its own."""
-        normal, ray_indices = self._facet_data[index]
+        normal, mask = self._facet_data[index]
         candidates = [*self._candidates, normal, tuple(-x for x in normal)]
-        return Cone([self.rays[i] for i in ray_indices], self.lineality, candidates, self.ambient_dim)
+        return Cone([self.rays[i] for i in bit_indices(mask)], self.lineality, candidates, self.ambient_dim)
 
     @property
     def is_full_dimensional(self) -> bool:
@@ -253,9 +263,9 @@ class Cone:
     def facet_interior_points(self) -> tuple[IntVector, ...]:
         """:meth:`facet_interior_point` of every facet, in the order of :attr:`facets`."""
         zero = (0,) * self.ambient_dim
+        rays = self.rays
         return tuple(
-            tuple(map(sum, zip(*(self.rays[i] for i in incident)))) if incident else zero
-            for _, incident in self._facet_data
+            tuple(map(sum, zip(*[rays[i] for i in bit_indices(mask)]))) if mask else zero for _, mask in self._facet_data
         )
 
     def relative_interior_point(self) -> IntVector:
@@ -288,7 +298,7 @@ class Cone:
         if not self.contains(point):
             raise InputError(f"point {list(point)} is not in the cone {self!r}")
         face = frozenset(range(len(self.rays)))
-        for a, incident in self._facet_data:
+        for a, incident in zip(self.facets, self.facet_incidences):
             if dot(a, point) == 0:
                 face &= incident
         return face

@@ -17,17 +17,42 @@ are adjacent iff no third extreme ray is tight on every constraint tight at both
 the smallest face containing both has no other extreme ray (the combinatorial test, exact,
 no rank computation); such a face is cut out by at least ``n - 2`` tight constraints, a
 cheap necessary condition tested first.  All arithmetic is on integers, divided by their gcd.
+
+The compiled module :mod:`._motzkin` (C, built with hyperfan when a C compiler is there) runs
+the same algorithm, step for step and in the same order, on 64-bit integers with every
+operation checked for overflow; when a number or the constraint count does not fit it declines
+and the Python version below answers, with unbounded integers.  So the result never depends on
+which one ran; the tests compare them on random input.  It is about twenty times faster on the
+cones of the bipyramids, where this double description was a third of the traversal.
+``HYPERFAN_PURE_PYTHON=1`` in the environment turns the compiled path off (for comparisons).
 """
 
 from __future__ import annotations
 
 import math
+import os
 from operator import mul
-from typing import Sequence
+from types import ModuleType
+from typing import Optional, Sequence
 
 IntVector = tuple[int, ...]
 
-__all__ = ["extreme_rays_in_orthant", "orthant_double_description", "add_inequality"]
+__all__ = ["extreme_rays_in_orthant", "orthant_double_description", "orthant_incidences", "add_inequality", "COMPILED"]
+
+
+def _compiled_module() -> Optional[ModuleType]:
+    if os.environ.get("HYPERFAN_PURE_PYTHON"):
+        return None
+    try:
+        from . import _motzkin
+    except ImportError:  # built without a C compiler: the Python version does everything
+        return None
+    return _motzkin
+
+
+_COMPILED = _compiled_module()
+COMPILED: bool = _COMPILED is not None
+"""Whether the compiled double description is in use."""
 
 
 def extreme_rays_in_orthant(forms: Sequence[IntVector], ambient_dim: int) -> list[IntVector]:
@@ -49,6 +74,45 @@ def orthant_double_description(forms: Sequence[IntVector], ambient_dim: int) -> 
     >>> orthant_double_description([(1, -1)], 2)  # (1, 0) has w_1 = 0; (1, 1) is on the form
     ([(1, 0), (1, 1)], [2, 4])
     """
+    if _COMPILED is not None:
+        answer = _COMPILED.orthant_double_description(forms, ambient_dim)
+        if answer is not None:
+            return answer
+    return python_orthant_double_description(forms, ambient_dim)
+
+
+def orthant_incidences(forms: Sequence[IntVector], ambient_dim: int) -> tuple[tuple[IntVector, ...], list[int]]:
+    """The extreme rays of ``{w >= 0 : f . w >= 0 for f in forms}``, sorted, and for every
+    constraint (``w_j >= 0`` for ``j < n``, then the forms in order) the bit mask of the rays
+    (bit ``i`` for the ``i``-th) at which it vanishes: the zero sets, transposed.
+
+    >>> orthant_incidences([(1, -1)], 2)
+    (((1, 0), (1, 1)), [0, 1, 2])
+    """
+    if _COMPILED is not None:
+        answer = _COMPILED.orthant_incidences(forms, ambient_dim)
+        if answer is not None:
+            return answer
+    return python_orthant_incidences(forms, ambient_dim)
+
+
+def python_orthant_incidences(forms: Sequence[IntVector], ambient_dim: int) -> tuple[tuple[IntVector, ...], list[int]]:
+    """:func:`orthant_incidences` in Python's unbounded integers."""
+    rays, zero_sets = python_orthant_double_description(forms, ambient_dim)
+    order = sorted(range(len(rays)), key=rays.__getitem__)
+    masks = [0] * (ambient_dim + len(forms))
+    for new, old in enumerate(order):
+        zero = zero_sets[old]
+        while zero:
+            low = zero & -zero
+            masks[low.bit_length() - 1] |= 1 << new
+            zero ^= low
+    return tuple(rays[i] for i in order), masks
+
+
+def python_orthant_double_description(forms: Sequence[IntVector], ambient_dim: int) -> tuple[list[IntVector], list[int]]:
+    """:func:`orthant_double_description` in Python's unbounded integers (what the compiled
+    version computes when its numbers fit, and the answer when they do not)."""
     n = ambient_dim
     rays: list[IntVector] = [tuple(int(i == j) for j in range(n)) for i in range(n)]
     everything = (1 << n) - 1

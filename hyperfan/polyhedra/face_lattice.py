@@ -97,7 +97,8 @@ def fan_faces(
     (as many as its dimension above ``bottom_dim``) is simplicial: its facets drop one ray
     each.  Dimensions drop by one at each cover, so no rank is computed.  Each face is
     worked on as a bit mask over the rays of one cone containing it (small integers) and
-    named by its set of global ray indices only to meet it again from another cone.  Cost:
+    named by the bit mask of its global ray indices only to meet it again from another cone
+    (the answer names it by the set of those indices).  Cost:
     (number of faces) x (facets of a cone containing each) intersections of bit masks.
     Faces below dimension ``lowest`` (default ``bottom_dim``) are not listed.
 
@@ -105,11 +106,18 @@ def fan_faces(
     """
     dims: dict[frozenset[int], int] = {}
     below_of: dict[frozenset[int], set[frozenset[int]]] = {}
+    names: dict[int, frozenset[int]] = {}
 
-    def visit(face: frozenset[int], dim: int, children: list[frozenset[int]] | None) -> None:
-        dims[face] = dim
+    def named(face: int) -> frozenset[int]:
+        name = names.get(face)
+        if name is None:
+            name = names[face] = frozenset(bit_indices(face))
+        return name
+
+    def visit(face: int, dim: int, children: list[int] | None) -> None:
+        dims[named(face)] = dim
         if covers and children is not None:
-            below_of[face] = set(children)
+            below_of[named(face)] = {named(c) for c in children}
 
     _walk_faces(cones, bottom_dim, bottom_dim if lowest is None else lowest, visit, covers)
     return dims, below_of
@@ -120,7 +128,7 @@ def fan_f_vector(cones: Iterable[tuple[Iterable[int], int, Iterable[Iterable[int
     only two dimensions' faces at a time: what a fan of 10^5 cones and 10^7 faces needs."""
     counts: dict[int, int] = {}
 
-    def visit(face: frozenset[int], dim: int, children: list[frozenset[int]] | None) -> None:
+    def visit(face: int, dim: int, children: list[int] | None) -> None:
         counts[dim] = counts.get(dim, 0) + 1
 
     _walk_faces(cones, bottom_dim, lowest, visit, False)
@@ -128,8 +136,10 @@ def fan_f_vector(cones: Iterable[tuple[Iterable[int], int, Iterable[Iterable[int
 
 
 def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool) -> None:
-    hosts: list[tuple[tuple[int, ...], list[int]]] = []  # per cone: its global ray indices, its facets as local masks
-    pending: dict[int, dict[frozenset[int], tuple[int, int]]] = {}  # dim -> face -> (host, local mask)
+    # A face is named by the bit mask of its global ray indices (bit r for ray r) and worked on
+    # as a mask over the rays of one cone containing it, its host.
+    hosts: list[tuple[tuple[int, ...], list[int]]] = []  # per host: the bit of each of its rays, its facets as local masks
+    pending: dict[int, dict[int, tuple[int, int]]] = {}  # dim -> face -> (host, local mask)
     for rays, dim, facets in cones:
         ids = tuple(rays)
         local = {r: i for i, r in enumerate(ids)}
@@ -139,10 +149,12 @@ def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool)
             for r in f:
                 m |= 1 << local[r]
             masks.append(m)
-        face = frozenset(ids)
-        if face not in pending.get(dim, ()):
-            hosts.append((ids, masks))
-            pending.setdefault(dim, {})[face] = (len(hosts) - 1, (1 << len(ids)) - 1)
+        bits = tuple(1 << r for r in ids)
+        face = sum(bits)
+        level = pending.setdefault(dim, {})
+        if face not in level:
+            hosts.append((bits, masks))
+            level[face] = (len(hosts) - 1, (1 << len(ids)) - 1)
     for dim in range(max(pending, default=lowest), lowest - 1, -1):
         level = pending.pop(dim, {})
         following = pending.setdefault(dim - 1, {})
@@ -150,13 +162,16 @@ def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool)
             if dim == lowest:
                 visit(face, dim, None)
                 continue
-            ids, facets = hosts[host]
+            bits, facets = hosts[host]
             children = []
             if mask.bit_count() == dim - bottom_dim:  # simplicial: drop one ray
-                for i in bit_indices(mask):
-                    child = face.difference((ids[i],))
-                    following.setdefault(child, (host, mask ^ (1 << i)))
+                rest = mask
+                while rest:
+                    low = rest & -rest
+                    child = face ^ bits[low.bit_length() - 1]
+                    following.setdefault(child, (host, mask ^ low))
                     children.append(child)
+                    rest ^= low
             else:
                 below: list[int] = []
                 need = dim - 1 - bottom_dim  # a facet of the face spans dim - 1: at least that many rays
@@ -168,7 +183,9 @@ def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool)
                     else:
                         below.append(c)
                 for c in below:
-                    child = face.difference([ids[i] for i in bit_indices(mask ^ c)])  # usually a ray or two fewer
+                    child = face
+                    for i in bit_indices(mask ^ c):  # usually a ray or two fewer
+                        child ^= bits[i]
                     following.setdefault(child, (host, c))
                     children.append(child)
             visit(face, dim, children if with_children else None)

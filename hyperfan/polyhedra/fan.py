@@ -28,9 +28,9 @@ True
 
 from __future__ import annotations
 
-from functools import cached_property
 from typing import TYPE_CHECKING, Any, Iterable, Sequence
 
+from ..cached import cached_property
 from ..errors import InputError
 from ..numbers import primitive_integer_vector
 from ..numbers.linalg import canonical_basis, project_orthogonally

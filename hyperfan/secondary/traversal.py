@@ -26,15 +26,15 @@ from __future__ import annotations
 import time
 from collections import deque
 from dataclasses import dataclass, field
-from functools import cached_property
 from operator import mul
 from typing import Callable, Optional
 
+from ..cached import cached_property
 from ..errors import InternalError
 from ..gc_pause import paused_garbage_collector
 from ..polyhedra.cone import Cone
-from ..polyhedra.face_lattice import fan_f_vector, fan_faces
-from ..surface.delaunay import PerturbedWeight, delaunay_with_forms, flip_to_delaunay
+from ..polyhedra.face_lattice import bit_indices, fan_f_vector, fan_faces
+from ..surface.delaunay import PerturbedWeight, delaunay_with_integer_forms, flip_to_delaunay
 from ..surface.triangulation import DecoratedTriangulation, half_edge_label
 from .triangulation_cone import TriangulationCone
 
@@ -240,8 +240,8 @@ def _secondary_fan(surface: DecoratedTriangulation, progress: ProgressCallback |
         rays = tuple(ray_index.setdefault(r, len(ray_index)) for r in tc.cone.rays)
         ray_lists.append(rays)
         keys = []
-        for local in tc.cone.facet_incidences:
-            key = frozenset(rays[j] for j in local)
+        for mask in tc.cone.facet_masks:
+            key = frozenset([rays[j] for j in bit_indices(mask)])
             key, having = owners.setdefault(key, (key, []))
             keys.append(key)
             having.append(index)
@@ -269,10 +269,10 @@ def _secondary_fan(surface: DecoratedTriangulation, progress: ProgressCallback |
                 records.append(FanFacet(rays, normal, others[0], weak))  # crossed from the other side
                 continue
             point = cone.facet_interior_point(i)
-            crossed, flips, forms = delaunay_with_forms(
-                tc.triangulation, PerturbedWeight(point, tuple(-x for x in normal)), forms=tc.forms
+            crossed, flips, forms = delaunay_with_integer_forms(
+                tc.triangulation, PerturbedWeight(point, tuple(-x for x in normal)), forms=tc.integer_forms
             )
-            other = TriangulationCone(crossed, forms, near=tc)
+            other = TriangulationCone(crossed, forms)
             _check_neighbour(cone, i, other.cone)
             key = other.cone.key
             if key in index_of:
@@ -299,7 +299,7 @@ def _check_neighbour(cone: Cone, facet: int, other: Cone) -> None:
     if not other.is_full_dimensional:
         raise InternalError("crossing a facet led to a triangulation whose cone is not full-dimensional")
     on_other = set(other.rays)
-    if any(cone.rays[j] not in on_other for j in cone.facet_incidences[facet]):
+    if any(cone.rays[j] not in on_other for j in bit_indices(cone.facet_masks[facet])):
         raise InternalError("the cone across a facet does not have that facet's rays as rays")
     normal = cone.facets[facet]
     side = [sum(map(mul, normal, r)) for r in other.rays]

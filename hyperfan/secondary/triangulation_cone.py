@@ -13,12 +13,12 @@ lower-dimensional or ``{0}`` (thesis, section 5.2).
 
 from __future__ import annotations
 
-from functools import cached_property
 from typing import Any
 
+from ..cached import cached_property
 from ..numbers import dot, primitive_integer_vector
 from ..polyhedra.cone import Cone
-from ..surface.delaunay import edge_forms
+from ..surface.delaunay import edge_forms, integer_edge_forms
 from ..surface.triangulation import DecoratedTriangulation
 
 __all__ = ["TriangulationCone", "triangulation_cone"]
@@ -27,14 +27,12 @@ __all__ = ["TriangulationCone", "triangulation_cone"]
 class TriangulationCone:
     """A triangulation together with its cone and its edge forms."""
 
-    def __init__(self, triangulation: DecoratedTriangulation, forms: tuple | None = None, near: "TriangulationCone | None" = None):
-        # ``forms``: the edge forms of ``triangulation`` if already known (the flip algorithm
-        # has them); ``near``: a triangulation cone some flips away whose unchanged forms are
-        # the very same objects (their integer forms are reused).
+    def __init__(self, triangulation: DecoratedTriangulation, integer_forms: tuple | None = None):
+        # ``integer_forms``: the triangulation's :attr:`integer_forms` if already known (the
+        # flip algorithm has them).
         self.triangulation = triangulation
-        if forms is not None:
-            self.__dict__["forms"] = forms
-        self._near = near
+        if integer_forms is not None:
+            self.__dict__["integer_forms"] = integer_forms
 
     @cached_property
     def forms(self) -> tuple:
@@ -44,12 +42,9 @@ class TriangulationCone:
     @cached_property
     def integer_forms(self) -> tuple[tuple[int, ...], ...]:
         """Each edge form scaled to a primitive integer vector (same half-space)."""
-        near, self._near = self._near, None
-        if near is None or "integer_forms" not in near.__dict__ or len(near.forms) != len(self.forms):
+        if "forms" in self.__dict__:
             return tuple(primitive_integer_vector(f) for f in self.forms)
-        return tuple(
-            old if f is g else primitive_integer_vector(f) for f, g, old in zip(self.forms, near.forms, near.integer_forms)
-        )
+        return integer_edge_forms(self.triangulation)
 
     @cached_property
     def cone(self) -> Cone:
@@ -62,7 +57,7 @@ class TriangulationCone:
 
     @cached_property
     def _cone_and_edge_masks(self) -> tuple[Cone, tuple[int, ...]]:
-        return Cone.in_orthant_with_incidences(self.integer_forms, self.triangulation.num_punctures)
+        return Cone.in_orthant_with_incidences(self.integer_forms, self.triangulation.num_punctures, primitive=True)
 
     @cached_property
     def trivial_edges(self) -> tuple[int, ...]:

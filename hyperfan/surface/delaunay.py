@@ -26,10 +26,11 @@ signs are decided lexicographically and exactly: only an identically zero form i
 from __future__ import annotations
 
 from dataclasses import dataclass
+from operator import mul
 from typing import Any, Sequence, Union
 
 from ..errors import InputError, InternalError
-from ..numbers import dot
+from ..numbers import dot, primitive_integer_vector
 from .triangulation import DecoratedTriangulation
 
 __all__ = [
@@ -40,10 +41,12 @@ __all__ = [
     "is_delaunay",
     "non_delaunay_edges",
     "flip_to_delaunay",
-    "delaunay_with_forms",
+    "integer_edge_forms",
+    "delaunay_with_integer_forms",
 ]
 
 Form = tuple[Any, ...]
+IntForm = tuple[int, ...]
 
 
 def normalised_corners(t: DecoratedTriangulation) -> tuple[Any, ...]:
@@ -58,13 +61,16 @@ def normalised_corners(t: DecoratedTriangulation) -> tuple[Any, ...]:
 def edge_form(t: DecoratedTriangulation, e: int, corners: Sequence[Any] | None = None) -> Form:
     """The coefficient vector (one entry per puncture) of the Delaunay inequality of edge ``e``."""
     k = normalised_corners(t) if corners is None else corners
+    nxt, tail = t._next, t._tail
     coefficients = [t.backend.zero] * t.num_punctures
     for h in (e, ~e):
-        for g in (t.next(h), t.prev(h)):
-            v = t.corner_vertex(g)
-            coefficients[v] = coefficients[v] + k[g]
-        v = t.corner_vertex(h)
-        coefficients[v] = coefficients[v] - k[h]
+        # In the triangle (h, nh, ph) the corner opposite nh is at tail(h), the one opposite
+        # ph at tail(nh), the one opposite h at tail(ph).
+        nh = nxt[h]
+        ph = nxt[nh]
+        coefficients[tail[h]] += k[nh]
+        coefficients[tail[nh]] += k[ph]
+        coefficients[tail[ph]] -= k[h]
     return tuple(coefficients)
 
 
@@ -72,6 +78,12 @@ def edge_forms(t: DecoratedTriangulation) -> tuple[Form, ...]:
     """The edge forms of all edges, in edge order."""
     k = normalised_corners(t)
     return tuple(edge_form(t, e, k) for e in range(t.num_edges))
+
+
+def integer_edge_forms(t: DecoratedTriangulation) -> tuple[IntForm, ...]:
+    """:func:`edge_forms` scaled to primitive integer vectors: positive multiples, so the same
+    signs at every weight and the same cone (what the traversals compute with)."""
+    return tuple(primitive_integer_vector(f) for f in edge_forms(t))
 
 
 @dataclass(frozen=True)
@@ -112,19 +124,25 @@ def sign_at(form: Form, weight: Weight) -> int:
 
 
 def _exact_weight(t: DecoratedTriangulation, weight: Weight) -> Weight:
-    """``weight`` in ``t``'s own numbers (floats refused), with its length checked."""
+    """``weight`` in exact numbers (integers stay integers, other entries become ``t``'s own
+    numbers; floats are refused), with its length checked."""
     base = weight.base if isinstance(weight, PerturbedWeight) else weight
     if len(base) != t.num_punctures:
         raise InputError(f"the weight has {len(base)} entries but the surface has {t.num_punctures} punctures")
     if not isinstance(weight, PerturbedWeight):
-        return tuple(t.backend.parse(x, f"weight of puncture {v}") for v, x in enumerate(base))
-    p = tuple(t.backend.parse(x, f"perturbed weight: base at puncture {v}") for v, x in enumerate(base))
+        return _exact_vector(t, base, "weight of puncture")
+    p = _exact_vector(t, base, "perturbed weight: base at puncture")
     d = weight.direction
     if d is not None:
         if len(d) != len(p):
             raise InputError(f"the direction of a perturbed weight has {len(d)} entries but the surface has {len(p)} punctures")
-        d = tuple(t.backend.parse(x, f"perturbed weight: direction at puncture {v}") for v, x in enumerate(d))
+        d = _exact_vector(t, d, "perturbed weight: direction at puncture")
     return PerturbedWeight(p, d)
+
+
+def _exact_vector(t: DecoratedTriangulation, vector: Sequence[Any], what: str) -> tuple[Any, ...]:
+    parse = t.backend.parse
+    return tuple(x if type(x) is int else parse(x, f"{what} {v}") for v, x in enumerate(vector))
 
 
 def _check_weight(t: DecoratedTriangulation, weight: Weight) -> Weight:
@@ -169,23 +187,22 @@ def flip_to_delaunay(
     terminates at every positive weight (Penner); at a :class:`PerturbedWeight` it runs at an
     honest positive weight ``w(t)`` for small ``t``.  ``max_flips`` only guards against bugs.
     """
-    current, flips, _forms = delaunay_with_forms(t, weight, max_flips)
+    current, flips, _forms = delaunay_with_integer_forms(t, weight, max_flips)
     return current, flips
 
 
-class _CornersOnDemand:
+class _CornersOnDemand(dict):
     """``k(g)`` computed when first asked and remembered while ``g``'s triangle stays: a flip
     of ``e`` changes only the two triangles on ``e`` (angle sums are flip-invariant)."""
 
-    __slots__ = ("t", "sums", "known")
+    __slots__ = ("t", "sums")
 
     def __init__(self, t: DecoratedTriangulation):
-        self.t, self.sums, self.known = t, t.angle_sums(), {}
+        super().__init__()
+        self.t, self.sums = t, t.angle_sums()
 
-    def __getitem__(self, g: int) -> Any:
-        k = self.known.get(g)
-        if k is None:
-            k = self.known[g] = self.t.corner(g) / self.sums[self.t.corner_vertex(g)]
+    def __missing__(self, g: int) -> Any:
+        k = self[g] = self.t.corner(g) / self.sums[self.t.corner_vertex(g)]
         return k
 
     def flipped(self, t: DecoratedTriangulation, e: int) -> None:
@@ -193,28 +210,35 @@ class _CornersOnDemand:
         self.t = t
         for h in (e, ~e):
             for g in (h, t.next(h), t.prev(h)):
-                self.known.pop(g, None)
+                self.pop(g, None)
 
 
-def delaunay_with_forms(
-    t: DecoratedTriangulation, weight: Weight, max_flips: int = 100_000, forms: Sequence[Form] | None = None
-) -> tuple[DecoratedTriangulation, list[int], tuple[Form, ...]]:
-    """:func:`flip_to_delaunay`, also returning the edge forms of the result (``forms``: those
-    of ``t``, if the caller has them).
+def delaunay_with_integer_forms(
+    t: DecoratedTriangulation, weight: Weight, max_flips: int = 100_000, forms: Sequence[IntForm] | None = None
+) -> tuple[DecoratedTriangulation, list[int], tuple[IntForm, ...]]:
+    """:func:`flip_to_delaunay`, also returning the :func:`integer_edge_forms` of the result
+    (``forms``: those of ``t``, if the caller has them).
 
     After a flip of ``e`` in the square ``a, b, c, d`` only the forms of ``e, a, b, c, d`` change
-    (the others see the same two triangles), so only those are recomputed.
+    (the others see the same two triangles), so only those are recomputed; signs are taken on
+    the integer forms (positive multiples of the exact ones).
     """
     weight = _check_weight(t, weight)
+    if isinstance(weight, PerturbedWeight):
+        sign = weight.sign
+    else:
+        def sign(form: IntForm) -> int:
+            value = sum(map(mul, form, weight))
+            return 1 if value > 0 else -1 if value < 0 else 0
     flips: list[int] = []
     current = t
-    forms = list(edge_forms(t) if forms is None else forms)
-    signs = [sign_at(f, weight) for f in forms]
+    forms = list(integer_edge_forms(t) if forms is None else forms)
+    signs = [sign(f) for f in forms]
     corners = _CornersOnDemand(t)
     while True:
-        bad = next((e for e, s in enumerate(signs) if s < 0), None)
-        if bad is None:
+        if -1 not in signs:
             return current, flips, tuple(forms)
+        bad = signs.index(-1)  # the smallest label first
         if len(flips) >= max_flips:
             raise InternalError(f"the flip algorithm did not terminate within {max_flips} flips")
         if current.is_self_folded(bad):
@@ -224,5 +248,5 @@ def delaunay_with_forms(
         corners.flipped(current, bad)
         for h in (bad, current.next(bad), current.prev(bad), current.next(~bad), current.prev(~bad)):
             e = current.edge(h)
-            forms[e] = edge_form(current, e, corners)
-            signs[e] = sign_at(forms[e], weight)
+            forms[e] = primitive_integer_vector(edge_form(current, e, corners))
+            signs[e] = sign(forms[e])

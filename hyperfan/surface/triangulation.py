@@ -25,9 +25,9 @@ DecoratedTriangulation('(0,1,2)(~0,~2,~1)', ['1', '1', '1'])
 from __future__ import annotations
 
 import re
-from functools import cached_property
 from typing import Any, Iterable, Mapping, Sequence
 
+from ..cached import cached_property
 from ..errors import FlipError, LengthError, TriangulationError
 from ..numbers import Backend, format_rational, get_backend
 
@@ -269,17 +269,27 @@ class DecoratedTriangulation:
         b = self._next[a]
         c = self._next[~e]
         d = self._next[c]
+        left, right = self._face[e], self._face[~e]
         faces = list(self.faces)
-        faces[self._face[e]] = (e, d, a)
-        faces[self._face[~e]] = (~e, b, c)
+        faces[left] = (e, d, a)
+        faces[right] = (~e, b, c)
         lengths = list(self.lengths)
         lengths[e] = (self.length(a) * self.length(c) + self.length(b) * self.length(d)) / self.lengths[e]
         tails = list(self._tail)
         tails[e] = self._tail[b]
         tails[~e] = self._tail[d]
-        new = self._replace(faces, tuple(lengths), tuple(tails))
-        if "_angle_sums" in self.__dict__:
-            new.__dict__["_angle_sums"] = self._angle_sums  # flips keep angle sums (Penner)
+        # Only the two faces change: update next and face-of in place of rebuilding them.
+        nxt = list(self._next)
+        nxt[e], nxt[d], nxt[a] = d, a, e
+        nxt[~e], nxt[b], nxt[c] = b, c, ~e
+        face_of = list(self._face)
+        face_of[d], face_of[b] = left, right
+        new = DecoratedTriangulation.__new__(DecoratedTriangulation)
+        new.backend, new.num_edges, new.faces, new.lengths = self.backend, self.num_edges, tuple(faces), tuple(lengths)
+        new._next, new._face, new._tail = tuple(nxt), tuple(face_of), tuple(tails)
+        for kept in ("_angle_sums", "num_punctures"):  # flips keep the punctures and angle sums (Penner)
+            if kept in self.__dict__:
+                new.__dict__[kept] = self.__dict__[kept]
         return new
 
     def flip_all(self, edges: Iterable[int]) -> "DecoratedTriangulation":

@@ -11,11 +11,11 @@ from strategies import FEW, PROPERTY, flipped_surfaces, positive_weights, ration
 from surface_slices import cone_of_three_punctures, forms_from_thesis
 
 from hyperfan.errors import InputError
-from hyperfan.numbers import dot, to_fraction
+from hyperfan.numbers import dot, primitive_integer_vector, to_fraction
 from hyperfan.secondary.triangulation_cone import triangulation_cone
 from hyperfan.surface.delaunay import (
     PerturbedWeight,
-    delaunay_with_forms,
+    delaunay_with_integer_forms,
     edge_forms,
     flip_to_delaunay,
     is_delaunay,
@@ -47,14 +47,19 @@ def test_flip_algorithm_ends_in_a_triangulation_whose_cone_contains_the_weight(d
 @PROPERTY
 @given(st.data())
 def test_forms_updated_through_flips_are_the_forms_of_the_result(data):
-    # delaunay_with_forms recomputes only the five forms of each flipped square, with corner
-    # values remembered while their triangle stays: the result must be every form from scratch.
+    # delaunay_with_integer_forms recomputes only the five forms of each flipped square, with
+    # corner values remembered while their triangle stays: the result must be every form from
+    # scratch, scaled to a primitive integer vector by a positive factor.
     t = data.draw(surfaces(max_edges=15))
     w = data.draw(positive_weights(t.num_punctures))
-    result, flips, forms = delaunay_with_forms(t, w)
+    result, flips, forms = delaunay_with_integer_forms(t, w)
     assert result == t.flip_all(flips)
-    assert forms == edge_forms(result)
-    assert [tuple(map(to_fraction, f)) for f in forms] == forms_from_thesis(result)
+    assert forms == tuple(primitive_integer_vector(f) for f in edge_forms(result))
+    for form, exact in zip(forms, forms_from_thesis(result)):
+        assert all(type(x) is int for x in form)
+        nonzero = [(x, y) for x, y in zip(form, exact) if y]
+        assert all(x == 0 for x, y in zip(form, exact) if not y)
+        assert len({Fraction(x) / y for x, y in nonzero}) <= 1 and all(Fraction(x) / y > 0 for x, y in nonzero)
 
 
 def _honest_parameter(polynomials: list[list[Fraction]]) -> Fraction:
