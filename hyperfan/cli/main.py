@@ -11,8 +11,10 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
-from typing import Sequence
+import threading
+from typing import NoReturn, Sequence
 
 from .. import __version__
 from ..errors import HyperfanError, InputError
@@ -66,5 +68,27 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 130
 
 
+def run() -> NoReturn:
+    """The console script and ``python -m hyperfan``: :func:`main`, then a quick exit.
+
+    When :func:`main` returns, everything the command writes has been written and closed (and
+    worker pools shut down).  What would remain is the interpreter's tear-down, which frees
+    every object one by one: for the fan of a 10^5-cone surface, seconds spent returning
+    memory the operating system takes back at once anyway.  So after flushing standard output
+    and error the process ends with :func:`os._exit`, unless some other thread still runs
+    (then the ordinary exit waits for it) or flushing fails (then the ordinary exit reports
+    it).
+    """
+    status = main()
+    if threading.active_count() > 1:
+        sys.exit(status)
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except (OSError, ValueError):  # a closed or broken pipe: let the ordinary exit deal with it
+        sys.exit(status)
+    os._exit(status)
+
+
 if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
+    run()

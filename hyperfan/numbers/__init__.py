@@ -260,8 +260,11 @@ def primitive_integer_vector(vector: Iterable[Any]) -> tuple[int, ...]:
     (2, -3, 0)
     """
     entries = tuple(vector)
-    if all(type(x) is int for x in entries):
+    kinds = set(map(type, entries))
+    if kinds == {int}:
         ints: Sequence[int] = entries
+    elif kinds == {flint.fmpq}:
+        return _primitive_fmpq_vector(entries)
     else:
         pairs = [_numerator_denominator(x) for x in entries]
         lcm = math.lcm(*(d for _, d in pairs)) if pairs else 1
@@ -270,6 +273,18 @@ def primitive_integer_vector(vector: Iterable[Any]) -> tuple[int, ...]:
     if g <= 1:
         return tuple(ints)
     return tuple(i // g for i in ints)
+
+
+def _primitive_fmpq_vector(entries: tuple) -> tuple[int, ...]:
+    # FLINT keeps an fmpq_poly as integer coefficients over one positive denominator, coprime
+    # to their content: a positive multiple of the vector, primitive after dividing by the
+    # content (non-negative).  One call into FLINT instead of a Python loop over fractions.
+    numerator = flint.fmpq_poly(list(entries)).numer()
+    content = abs(numerator.content())
+    coefficients = numerator.coeffs()  # without trailing zeros
+    if content > 1:
+        coefficients = [c // content for c in coefficients]
+    return tuple(map(int, coefficients)) + (0,) * (len(entries) - len(coefficients))
 
 
 def dot(a: Sequence[Any], b: Sequence[Any]) -> Any:

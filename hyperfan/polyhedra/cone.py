@@ -207,13 +207,13 @@ class Cone:
         return tuple(sorted(zip(normals, maximal)))
 
     def compact(self) -> None:
-        """Free what was kept only to find the facets (the candidate inequalities, their
-        incidences, the facet points), for long traversals holding many cones.  The cone, its
+        """Free what was kept only to find the facets (the candidate inequalities and their
+        incidences), for long traversals holding many cones.  The cone, its
         rays, facets and their ray masks stay (incidences are rebuilt from the masks when asked
         for); the facets become the candidates."""
         self._candidates = self.facets
         self._candidate_masks = None
-        for derived in ("facet_interior_points", "facet_incidences"):
+        for derived in ("facet_incidences",):
             self.__dict__.pop(derived, None)
 
     def _tight_masks(self) -> list[int]:
@@ -257,16 +257,15 @@ class Cone:
 
     def facet_interior_point(self, index: int) -> IntVector:
         """An integer point in the relative interior of facet ``index`` (the sum of its rays)."""
-        return self.facet_interior_points[index]
+        mask = self._facet_data[index][1]
+        if not mask:
+            return (0,) * self.ambient_dim
+        return tuple(map(sum, zip(*[self.rays[i] for i in bit_indices(mask)])))
 
-    @cached_property
+    @property
     def facet_interior_points(self) -> tuple[IntVector, ...]:
         """:meth:`facet_interior_point` of every facet, in the order of :attr:`facets`."""
-        zero = (0,) * self.ambient_dim
-        rays = self.rays
-        return tuple(
-            tuple(map(sum, zip(*[rays[i] for i in bit_indices(mask)]))) if mask else zero for _, mask in self._facet_data
-        )
+        return tuple(self.facet_interior_point(i) for i in range(len(self._facet_data)))
 
     def relative_interior_point(self) -> IntVector:
         """An integer point in the relative interior (the sum of the rays)."""

@@ -95,7 +95,11 @@ class TriangulationCone:
 
     def facet_in_orthant_boundary(self, index: int) -> bool:
         """Whether the facet lies in a coordinate hyperplane ``w_v = 0``."""
-        return 0 in self.cone.facet_interior_point(index)
+        if self.cone.is_full_dimensional:
+            # the facet spans its hyperplane: it is w_v = 0 iff the inner normal is e_v
+            normal = self.cone.facets[index]
+            return normal.count(0) == len(normal) - 1 and 1 in normal
+        return 0 in self.cone.facet_interior_point(index)  # an interior point has w_v = 0 iff all of it has
 
 
 def triangulation_cone(triangulation: DecoratedTriangulation) -> TriangulationCone:

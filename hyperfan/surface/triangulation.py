@@ -218,8 +218,9 @@ class DecoratedTriangulation:
 
         It sits at the puncture :meth:`corner_vertex` ``(h)`` = head of ``next h``.
         """
-        nh = self._next[h]
-        return self.length(h) / (self.length(nh) * self.length(self._next[nh]))
+        lengths, nh = self.lengths, self._next[h]
+        ph = self._next[nh]
+        return lengths[h if h >= 0 else ~h] / (lengths[nh if nh >= 0 else ~nh] * lengths[ph if ph >= 0 else ~ph])
 
     def corner_vertex(self, h: HalfEdge) -> int:
         """The puncture at the corner opposite ``h``."""

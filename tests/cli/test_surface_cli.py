@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import re
+import shlex
 import subprocess
 import sys
 from pathlib import Path
@@ -159,4 +160,22 @@ def test_console_script_is_the_same_entry_point():
     import tomllib
 
     pyproject = tomllib.loads((EXAMPLES.parent / "pyproject.toml").read_text())
-    assert pyproject["project"]["scripts"]["hyperfan"] == "hyperfan.cli.main:main"
+    assert pyproject["project"]["scripts"]["hyperfan"] == "hyperfan.cli.main:run"
+    assert "run()" in (EXAMPLES.parent / "hyperfan" / "__main__.py").read_text()
+
+
+def test_the_quick_exit_loses_no_output(tmp_path):
+    # cli.main.run ends the process with os._exit after main returns: everything printed and
+    # written must be there, and the exit status kept
+    out = tmp_path / "fan.json"
+    result = run("fan", str(EXAMPLES / "tetrahedron.json"), "-o", str(out))
+    assert result.returncode == 0
+    assert result.stdout.splitlines()[-1].startswith("written:") and "maximal cones:" in result.stdout
+    assert json.loads(out.read_text())["format"] == "hyperfan-fan/1"
+    piped = subprocess.run(
+        f"{shlex.quote(sys.executable)} -m hyperfan fan {shlex.quote(str(EXAMPLES / 'sphere5.json'))} | head -c 100000",
+        shell=True, capture_output=True, text=True, cwd=EXAMPLES.parent,
+    )
+    assert piped.returncode == 0 and piped.stdout.count("\n") >= 10 and "f-vector:" in piped.stdout
+    bad = run("fan", str(tmp_path / "missing.json"))
+    assert bad.returncode == 2 and "error" in bad.stderr

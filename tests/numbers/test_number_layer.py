@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from fractions import Fraction
 
 import flint
@@ -11,7 +12,7 @@ from hypothesis import strategies as st
 from strategies import FEW, surfaces
 
 from hyperfan.errors import NumberError
-from hyperfan.numbers import available_backends, format_rational, get_backend, parse_rational, to_fraction
+from hyperfan.numbers import available_backends, format_rational, get_backend, parse_rational, primitive_integer_vector, to_fraction
 from hyperfan.secondary.triangulation_cone import triangulation_cone
 from hyperfan.surface.delaunay import edge_forms, flip_to_delaunay
 from hyperfan.surface.library import random_surface, thrice_punctured_sphere
@@ -106,3 +107,18 @@ def test_numbers_of_more_than_4300_digits_print_parse_and_cross_pycddlib():
     cone = Cone.from_rays([(huge, 1), (1, huge)])  # through cdd.gmp, which answers in strings
     assert cone.rays == ((1, huge), (huge, 1))
     assert cone.facets == ((-1, huge), (huge, -1))
+
+
+@given(st.lists(st.fractions(max_denominator=10**30), max_size=8), st.integers(1, 10**40))
+def test_primitive_integer_vectors_are_the_same_from_every_backend(vector, scale):
+    # FLINT vectors take a path of their own (through fmpq_poly); all must give the positive
+    # primitive multiple, whatever the numbers' size
+    vector = [x * scale for x in vector]
+    expected = primitive_integer_vector(vector)
+    assert all(type(x) is int for x in expected)
+    nonzero = [(e, x) for e, x in zip(expected, vector) if x]
+    assert len(expected) == len(vector) and all(e == 0 for e, x in zip(expected, vector) if not x)
+    assert len({Fraction(e) / x for e, x in nonzero}) <= 1 and all(Fraction(e) / x > 0 for e, x in nonzero)
+    assert math.gcd(*expected) in ((1,) if nonzero else (0,))
+    as_flint = primitive_integer_vector([flint.fmpq(x.numerator, x.denominator) for x in vector])
+    assert as_flint == expected and all(type(x) is int for x in as_flint)
