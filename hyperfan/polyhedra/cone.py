@@ -157,6 +157,8 @@ class Cone:
             # No constraint vanishes on the whole cone, so the sum of its rays satisfies every
             # one strictly: an interior point (the rank is not needed).
             cone.__dict__["dim"] = n
+        if len(nonzero) == len(ineqs):
+            return cone, tuple(form_masks)
         masks = iter(form_masks)
         return cone, tuple(next(masks) if any(a) else everything for a in ineqs)
 
@@ -199,7 +201,10 @@ class Cone:
                 normal_of.setdefault(tight, a)
         maximal: list[int] = []
         for tight in sorted(normal_of, key=int.bit_count, reverse=True):
-            if not any(tight & m == tight for m in maximal):
+            for m in maximal:
+                if tight & m == tight:
+                    break
+            else:
                 maximal.append(tight)
         normals = [normal_of[m] for m in maximal]  # primitive, as every candidate is
         if self.equations:

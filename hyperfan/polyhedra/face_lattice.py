@@ -126,18 +126,14 @@ def fan_faces(
 def fan_f_vector(cones: Iterable[tuple[Iterable[int], int, Iterable[Iterable[int]]]], bottom_dim: int, lowest: int) -> dict[int, int]:
     """The number of faces of each dimension ``>= lowest`` (see :func:`fan_faces`), holding
     only two dimensions' faces at a time: what a fan of 10^5 cones and 10^7 faces needs."""
-    counts: dict[int, int] = {}
-
-    def visit(face: int, dim: int, children: list[int] | None) -> None:
-        counts[dim] = counts.get(dim, 0) + 1
-
-    _walk_faces(cones, bottom_dim, lowest, visit, False)
-    return counts
+    return _walk_faces(cones, bottom_dim, lowest, None, False)
 
 
-def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool) -> None:
+def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool) -> dict[int, int]:
     # A face is named by the bit mask of its global ray indices (bit r for ray r) and worked on
-    # as a mask over the rays of one cone containing it, its host.
+    # as a mask over the rays of one cone containing it, its host.  ``visit(face, dim,
+    # children)`` is called on every face (if given); the number of faces of each dimension is
+    # returned.
     hosts: list[tuple[tuple[int, ...], list[int]]] = []  # per host: the bit of each of its rays, its facets as local masks
     pending: dict[int, dict[int, tuple[int, int]]] = {}  # dim -> face -> (host, local mask)
     for rays, dim, facets in cones:
@@ -155,12 +151,16 @@ def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool)
         if face not in level:
             hosts.append((bits, masks))
             level[face] = (len(hosts) - 1, (1 << len(ids)) - 1)
+    counts: dict[int, int] = {}
     for dim in range(max(pending, default=lowest), lowest - 1, -1):
         level = pending.pop(dim, {})
+        if level:
+            counts[dim] = len(level)
         following = pending.setdefault(dim - 1, {})
         for face, (host, mask) in level.items():
             if dim == lowest:
-                visit(face, dim, None)
+                if visit is not None:
+                    visit(face, dim, None)
                 continue
             bits, facets = hosts[host]
             children = []
@@ -169,8 +169,10 @@ def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool)
                 while rest:
                     low = rest & -rest
                     child = face ^ bits[low.bit_length() - 1]
-                    following.setdefault(child, (host, mask ^ low))
-                    children.append(child)
+                    if child not in following:
+                        following[child] = (host, mask ^ low)
+                    if with_children:
+                        children.append(child)
                     rest ^= low
             else:
                 below: list[int] = []
@@ -186,9 +188,12 @@ def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool)
                     child = face
                     for i in bit_indices(mask ^ c):  # usually a ray or two fewer
                         child ^= bits[i]
-                    following.setdefault(child, (host, c))
+                    if child not in following:
+                        following[child] = (host, c)
                     children.append(child)
-            visit(face, dim, children if with_children else None)
+            if visit is not None:
+                visit(face, dim, children if with_children else None)
+    return counts
 
 
 def bit_indices(mask: int) -> list[int]:

@@ -27,7 +27,7 @@ import time
 from collections import deque
 from dataclasses import dataclass, field
 from operator import mul
-from typing import Callable, Optional
+from typing import Callable, NamedTuple, Optional
 
 from ..cached import cached_property
 from ..errors import InternalError
@@ -43,12 +43,12 @@ __all__ = ["FanFacet", "FanCone", "SurfaceFan", "secondary_fan", "first_maximal_
 IntVector = tuple[int, ...]
 
 
-@dataclass(frozen=True)
-class FanFacet:
+class FanFacet(NamedTuple):
     """A facet of a maximal cone: its rays (global indices), inner normal, the cone across it
     (``None`` in the orthant's boundary), the edges weakly Delaunay on it (the thesis' flips)
     and the flips the perturbed flip algorithm made to cross it from this cone (empty when it
-    was crossed from the other side: those flips need not lead across from here)."""
+    was crossed from the other side: those flips need not lead across from here).  A named
+    tuple: immutable, and quick to make (a fan has one per facet of every maximal cone)."""
 
     rays: frozenset[int]
     normal: IntVector
@@ -237,7 +237,7 @@ def _secondary_fan(surface: DecoratedTriangulation, progress: ProgressCallback |
         index = len(found)
         found.append(tc)
         index_of[tc.cone.key] = index
-        rays = tuple(ray_index.setdefault(r, len(ray_index)) for r in tc.cone.rays)
+        rays = tuple([ray_index.setdefault(r, len(ray_index)) for r in tc.cone.rays])
         ray_lists.append(rays)
         keys = []
         for mask in tc.cone.facet_masks:
