@@ -27,19 +27,21 @@ sys.path.insert(0, str(ROOT))
 from hyperfan.secondary.traversal import secondary_fan  # noqa: E402
 from hyperfan.surface.library import sphere  # noqa: E402
 
-# phase -> (file suffix, function names) whose largest cumulative time is that phase.
+# phase -> (file suffix ('~' for built-ins), function names) whose largest cumulative time is that phase.
 # Phases overlap (a cached property is charged to whichever caller computes it first).
 PHASES = [
-    ("whole traversal (secondary_fan)", "secondary/traversal.py", "secondary_fan"),
-    ("flip algorithm (perturbed flips to the next cone)", "surface/delaunay.py", "flip_to_delaunay delaunay_with_forms"),
-    ("cone of a triangulation (double description, incidences)", "polyhedra/cone.py", "in_orthant_with_incidences"),
-    ("  Motzkin steps", "polyhedra/double_description.py", "add_inequality"),
-    ("facets of cones (Cone._facet_data, from the zero sets)", "polyhedra/cone.py", "_facet_data"),
-    ("neighbour checks (_check_neighbour)", "secondary/traversal.py", "_check_neighbour"),
-    ("weakly Delaunay edges per facet", "secondary/triangulation_cone.py", "weakly_delaunay_on_facet"),
-    ("registering new cones (discover)", "secondary/traversal.py", "discover"),
-    ("canonical numbering (_canonical_fan)", "secondary/traversal.py", "_canonical_fan"),
-    ("f-vector (fan_f_vector: each face of the fan once)", "polyhedra/face_lattice.py", "fan_f_vector"),
+    ("whole traversal (secondary_fan)", "secondary/traversal.py", ("secondary_fan",)),
+    ("flip algorithm (perturbed flips to the next cone)", "surface/delaunay.py", ("flip_to_delaunay", "delaunay_with_integer_forms")),
+    ("  exact edge forms of flipped squares", "surface/delaunay.py", ("edge_form",)),
+    ("  ... made primitive integer vectors", "numbers/__init__.py", ("primitive_integer_vector",)),
+    ("cone of a triangulation (double description, incidences)", "polyhedra/cone.py", ("in_orthant_with_incidences",)),
+    ("  compiled double description (_motzkin.c)", "~", ("<built-in method hyperfan.polyhedra._motzkin.orthant_incidences>",)),
+    ("facets of cones (Cone._facet_data, from the zero sets)", "polyhedra/cone.py", ("_facet_data",)),
+    ("neighbour checks (_check_neighbour)", "secondary/traversal.py", ("_check_neighbour",)),
+    ("weakly Delaunay edges per facet", "secondary/triangulation_cone.py", ("weakly_delaunay_on_facet",)),
+    ("registering new cones (discover)", "secondary/traversal.py", ("discover",)),
+    ("canonical numbering (_canonical_fan)", "secondary/traversal.py", ("_canonical_fan",)),
+    ("f-vector (fan_f_vector: each face of the fan once)", "polyhedra/face_lattice.py", ("fan_f_vector",)),
 ]
 
 
@@ -67,7 +69,7 @@ def run(punctures: int) -> None:
     print("phase (cumulative CPU under the profiler, share of traversal + f-vector):", file=out)
     for label, suffix, names in PHASES:
         seconds = max(
-            [sum(v[3] for k, v in stats.stats.items() if k[0].endswith(suffix) and k[2] == name) for name in names.split()]
+            [sum(v[3] for k, v in stats.stats.items() if k[0].endswith(suffix) and k[2] == name) for name in names]
         )
         print(f"  {label:58} {seconds:6.2f} s  {100 * seconds / total:5.1f} %", file=out)
     print(file=out)

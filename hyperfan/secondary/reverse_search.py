@@ -76,7 +76,7 @@ from typing import Any, Callable, Iterable, Optional, Sequence
 from ..errors import InternalError
 from ..numbers import dot
 from ..polyhedra.cone import Cone
-from ..surface.delaunay import PerturbedWeight, flip_to_delaunay
+from ..surface.delaunay import PerturbedWeight, delaunay_with_integer_forms
 from ..surface.formats import from_data, to_data
 from ..numbers import get_backend
 from ..surface.triangulation import DecoratedTriangulation, parse_cycles
@@ -246,8 +246,10 @@ def expand(
             facets.append((normal, local, False, weak, None))
             continue
         point = cone.facet_interior_point(i)
-        crossed, flips = flip_to_delaunay(tc.triangulation, PerturbedWeight(point, tuple(-x for x in normal)))
-        other = TriangulationCone(crossed)
+        crossed, flips, forms = delaunay_with_integer_forms(
+            tc.triangulation, PerturbedWeight(point, tuple(-x for x in normal)), forms=tc.integer_forms
+        )
+        other = TriangulationCone(crossed, forms)
         _check_neighbour(cone, i, other.cone)
         if inspect and len(flips) > 1:
             lower.extend(_intermediates(tc.triangulation, flips))

@@ -69,7 +69,7 @@ from typing import Any, Callable, Iterable, Optional, Sequence
 
 from .. import __version__
 from ..errors import InternalError
-from ..surface.delaunay import PerturbedWeight, edge_forms, flip_to_delaunay
+from ..surface.delaunay import PerturbedWeight, delaunay_with_integer_forms, edge_forms, flip_to_delaunay
 from ..surface.formats import from_data, to_data
 from ..surface.triangulation import DecoratedTriangulation
 from .checkpoint import atomic_write_text
@@ -533,9 +533,11 @@ def symmetric_fan(
             if owners[facet] - {own}:
                 continue  # the cone across is known (a member of a known orbit)
             point = cone.facet_interior_point(i)
-            crossed, flip_list = flip_to_delaunay(tc.triangulation, PerturbedWeight(point, tuple(-x for x in normal)))
+            crossed, flip_list, forms = delaunay_with_integer_forms(
+                tc.triangulation, PerturbedWeight(point, tuple(-x for x in normal)), forms=tc.integer_forms
+            )
             crossings += 1
-            other = TriangulationCone(crossed)
+            other = TriangulationCone(crossed, forms)
             _check_neighbour(cone, i, other.cone)
             flips[i] = tuple(flip_list)
             key = orbit_key(other.cone.rays, perms)
