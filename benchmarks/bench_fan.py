@@ -26,14 +26,14 @@ polymake on the 5- and 6-punctured spheres.
 
 Usage (from the repository root)::
 
-    python3 benchmarks/bench_fan.py                      # everything; ~10 minutes
+    python3 benchmarks/bench_fan.py                      # everything; ~15 minutes
     python3 benchmarks/bench_fan.py --quick              # no polymake on the 5/6-punctured spheres
-    python3 benchmarks/bench_fan.py --polymake-runs 3 --polymake-max-seconds 150
+    python3 benchmarks/bench_fan.py --polymake-max-seconds 150   # polymake once on the 6-punctured sphere
 
-``--polymake-max-seconds S`` (default 150): once a polymake run on a surface took more than
-``S`` CPU seconds, polymake is not run again on it (so the 6-punctured sphere, ~290 s,
-runs once; CPU rather than wall-clock time, so that a busy machine does not cut the
-5-punctured sphere's runs short).
+``--polymake-max-seconds S`` (default 1000): once a polymake run on a surface took more than
+``S`` CPU seconds, polymake is not run again on it (at 150 the 6-punctured sphere, 165-290 s,
+runs once, saving about 6 minutes; CPU rather than wall-clock time, so that a busy machine
+does not cut a surface's runs short).
 Results go to ``benchmarks/results/fan.json`` and ``benchmarks/results/fan.md``.
 """
 
@@ -311,8 +311,8 @@ def main() -> None:
     parser.add_argument(
         "--polymake-max-seconds",
         type=float,
-        default=150.0,
-        help="do not repeat polymake on a surface once a run took more CPU seconds than this (default 150 s)",
+        default=1000.0,
+        help="do not repeat polymake on a surface once a run took more CPU seconds than this (default 1000 s)",
     )
     parser.add_argument("--quick", action="store_true", help="no polymake on the 5- and 6-punctured spheres")
     parser.add_argument("--no-polymake", action="store_true", help="hyperfan only")
