@@ -11,6 +11,10 @@ it has one, built in place), with a forced ``compileall`` of both.  Instructions
 
     python3 benchmarks/count_instructions.py                       # against ab902fb
     python3 benchmarks/count_instructions.py --baseline HEAD~3 --surfaces sphere5
+    python3 benchmarks/count_instructions.py --timed 15            # also interleaved timed runs
+
+``--timed N`` also times ``N`` runs of each tree, interleaved (baseline, now, baseline, ...),
+and reports the medians of wall-clock and CPU time and their ratio.
 
 Needs ``valgrind`` (``apt-get install valgrind``); writes ``benchmarks/results/instructions.md``.
 """
@@ -19,10 +23,14 @@ from __future__ import annotations
 
 import argparse
 import re
+import resource
+import shlex
 import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
+import time
 from datetime import datetime, timezone
 from pathlib import Path
 
@@ -48,6 +56,16 @@ def instructions(command: list[str], cwd: Path) -> int:
     return int(match.group(1))
 
 
+def timed(command: list[str], cwd: Path) -> tuple[float, float]:
+    """Wall-clock and CPU seconds (user + system) of one run of ``command``."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    started = time.perf_counter()
+    subprocess.run(command, cwd=cwd, stdout=subprocess.DEVNULL, check=True)
+    wall = time.perf_counter() - started
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime
+
+
 def prepare(tree: Path) -> None:
     """Bytecode for every module (forced: see bench_fan.compile_bytecode) and, if the tree
     has one, its compiled module built in place."""
@@ -60,6 +78,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--baseline", default=DEFAULT_BASELINE, help=f"git revision to compare with (default {DEFAULT_BASELINE})")
     parser.add_argument("--surfaces", default=",".join(EXAMPLES), help="comma-separated, from: " + ", ".join(EXAMPLES))
+    parser.add_argument("--timed", type=int, default=0, metavar="N", help="also time N interleaved runs of each tree")
     args = parser.parse_args()
     if shutil.which("valgrind") is None:
         raise SystemExit("count_instructions: needs valgrind (apt-get install valgrind)")
@@ -76,6 +95,7 @@ def main() -> None:
         prepare(baseline)
         prepare(ROOT)
         rows = []
+        times: list[tuple[str, tuple[float, float], tuple[float, float]]] = []
         fixed = {
             "python3 -c pass": ["-c", "pass"],
             "import flint": ["-c", "import flint"],
@@ -92,11 +112,19 @@ def main() -> None:
             after = instructions(command, ROOT)
             rows.append((f"hyperfan fan {name}", before, after))
             print(f"{name}: {before / 1e6:.1f} M -> {after / 1e6:.1f} M ({before / after:.2f}x)", file=sys.stderr)
+            if args.timed:
+                runs: dict[str, list[tuple[float, float]]] = {"baseline": [], "now": []}
+                for _ in range(args.timed):
+                    runs["baseline"].append(timed(command, baseline))
+                    runs["now"].append(timed(command, ROOT))
+                medians = {k: (statistics.median(w for w, _ in v), statistics.median(c for _, c in v)) for k, v in runs.items()}
+                times.append((name, medians["baseline"], medians["now"]))
+                print(f"{name}: {medians['baseline'][0]:.3f} s -> {medians['now'][0]:.3f} s wall", file=sys.stderr)
     stamp = datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M")
     lines = [
         "# Instructions executed by `hyperfan fan` (callgrind), against a baseline",
         "",
-        f"Command: `python3 benchmarks/count_instructions.py --baseline {args.baseline}`; {stamp} (UTC).  "
+        f"Command: `python3 {' '.join(shlex.quote(a) for a in sys.argv)}`; {stamp} (UTC).  "
         f"Baseline {commit}, working tree at {head}{' with uncommitted changes' if dirty else ''}; Python {sys.version.split()[0]}.  "
         "Millions of instructions of the whole process (`python3 -m hyperfan fan SURFACE --quiet`).",
         "",
@@ -108,6 +136,16 @@ def main() -> None:
             lines.append(f"| {label} | | {after / 1e6:.0f} M | |")
         else:
             lines.append(f"| {label} | {before / 1e6:.0f} M | {after / 1e6:.0f} M | {before / after:.2f}x |")
+    if times:
+        lines += [
+            "",
+            f"Timed, {args.timed} runs of each tree interleaved, medians (a shared machine: the ratios mean more than the seconds):",
+            "",
+            f"| surface | baseline {commit} wall | now wall | ratio | baseline CPU | now CPU | ratio |",
+            "| --- | ---: | ---: | ---: | ---: | ---: | ---: |",
+        ]
+        for name, (bw, bc), (nw, nc) in times:
+            lines.append(f"| {name} | {bw:.3f} s | {nw:.3f} s | {bw / nw:.2f}x | {bc:.3f} s | {nc:.3f} s | {bc / nc:.2f}x |")
     out = ROOT / "benchmarks" / "results" / "instructions.md"
     out.write_text("\n".join(lines) + "\n")
     print(out.read_text())

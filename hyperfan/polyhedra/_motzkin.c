@@ -1,8 +1,9 @@
 /* The Motzkin double description of hyperfan.polyhedra.double_description, compiled.
  *
- * orthant_double_description(forms, n) computes exactly what the Python function of the same
- * name computes -- the extreme rays of { w >= 0 : f . w >= 0 for f in forms } as primitive
- * integer tuples, with their zero sets as bit masks, in the same order -- on machine integers:
+ * orthant_incidences(forms, n) computes exactly what python_orthant_incidences computes -- the
+ * extreme rays of { w >= 0 : f . w >= 0 for f in forms } as primitive integer tuples, sorted,
+ * and per constraint the bit mask of the rays where it vanishes, by the same Motzkin steps in
+ * the same order as orthant_double_description -- on machine integers:
  * 64-bit coordinates with every product and sum checked for overflow, 64-bit zero sets.  When
  * the numbers or the constraints do not fit (an entry beyond 64 bits, an overflow on the way,
  * more than 64 constraints) it returns None and the caller runs the Python version, whose
@@ -218,36 +219,6 @@ static int motzkin(const int64_t *forms, Py_ssize_t k, int n, RaySet *result) {
     return 0;
 }
 
-static PyObject *to_python(const RaySet *set, int n) {
-    PyObject *rays = PyList_New(set->count), *zero_sets = PyList_New(set->count);
-    if (rays == NULL || zero_sets == NULL)
-        goto fail;
-    for (Py_ssize_t r = 0; r < set->count; r++) {
-        PyObject *ray = PyTuple_New(n);
-        if (ray == NULL)
-            goto fail;
-        PyList_SET_ITEM(rays, r, ray);
-        for (int j = 0; j < n; j++) {
-            PyObject *x = PyLong_FromLongLong(set->coords[r * n + j]);
-            if (x == NULL)
-                goto fail;
-            PyTuple_SET_ITEM(ray, j, x);
-        }
-        PyObject *z = PyLong_FromUnsignedLongLong(set->zero[r]);
-        if (z == NULL)
-            goto fail;
-        PyList_SET_ITEM(zero_sets, r, z);
-    }
-    PyObject *pair = PyTuple_Pack(2, rays, zero_sets);
-    Py_DECREF(rays);
-    Py_DECREF(zero_sets);
-    return pair;
-fail:
-    Py_XDECREF(rays);
-    Py_XDECREF(zero_sets);
-    return NULL;
-}
-
 /* Lexicographic order of rays (as Python compares tuples), through an index array. */
 static const int64_t *sort_coords;
 static int sort_n;
@@ -387,28 +358,7 @@ static PyObject *orthant_incidences(PyObject *module, PyObject *args) {
     return answer;
 }
 
-static PyObject *orthant_double_description(PyObject *module, PyObject *args) {
-    (void)module;
-    RaySet result = {0};
-    int n;
-    Py_ssize_t k;
-    int status = run(args, "Oi:orthant_double_description", &n, &k, &result);
-    if (status <= 0) {
-        if (status < 0)
-            return NULL;
-        Py_RETURN_NONE;
-    }
-    PyObject *answer = to_python(&result, n);
-    ray_set_free(&result);
-    return answer;
-}
-
 static PyMethodDef methods[] = {
-    {"orthant_double_description", orthant_double_description, METH_VARARGS,
-     "orthant_double_description(forms, n) -> (rays, zero_sets) or None\n\n"
-     "The extreme rays and zero sets of {w >= 0 : f . w >= 0 for f in forms} in 64-bit\n"
-     "arithmetic, as hyperfan.polyhedra.double_description computes them; None when a number\n"
-     "or the constraint count does not fit (the caller then uses the Python version)."},
     {"orthant_incidences", orthant_incidences, METH_VARARGS,
      "orthant_incidences(forms, n) -> (rays, masks) or None\n\n"
      "The same double description, the rays sorted (as tuples compare) and, for each constraint\n"

@@ -18,13 +18,14 @@ the smallest face containing both has no other extreme ray (the combinatorial te
 no rank computation); such a face is cut out by at least ``n - 2`` tight constraints, a
 cheap necessary condition tested first.  All arithmetic is on integers, divided by their gcd.
 
-The compiled module :mod:`._motzkin` (C, built with hyperfan when a C compiler is there) runs
-the same algorithm, step for step and in the same order, on 64-bit integers with every
-operation checked for overflow; when a number or the constraint count does not fit it declines
-and the Python version below answers, with unbounded integers.  So the result never depends on
-which one ran; the tests compare them on random input.  It is about twenty times faster on the
-cones of the bipyramids, where this double description was a third of the traversal.
-``HYPERFAN_PURE_PYTHON=1`` in the environment turns the compiled path off (for comparisons).
+What the cones need is :func:`orthant_incidences`: the rays sorted, and per constraint the
+rays where it vanishes.  The compiled module :mod:`._motzkin` (C, built with hyperfan when a C
+compiler is there) computes it by the same Motzkin steps in the same order on 64-bit integers,
+every operation checked for overflow; when a number or the constraint count does not fit it
+declines and the Python version here answers, with unbounded integers.  So the result never
+depends on which one ran; the tests compare them on random input.  It is about twenty times
+faster on the cones of the bipyramids, where this double description was a third of the
+traversal.  ``HYPERFAN_PURE_PYTHON=1`` in the environment turns the compiled path off.
 """
 
 from __future__ import annotations
@@ -37,7 +38,7 @@ from typing import Optional, Sequence
 
 IntVector = tuple[int, ...]
 
-__all__ = ["extreme_rays_in_orthant", "orthant_double_description", "orthant_incidences", "add_inequality", "COMPILED"]
+__all__ = ["extreme_rays_in_orthant", "orthant_incidences", "python_orthant_incidences", "orthant_double_description", "add_inequality", "COMPILED"]
 
 
 def _compiled_module() -> Optional[ModuleType]:
@@ -55,36 +56,22 @@ COMPILED: bool = _COMPILED is not None
 """Whether the compiled double description is in use."""
 
 
-def extreme_rays_in_orthant(forms: Sequence[IntVector], ambient_dim: int) -> list[IntVector]:
-    """Extreme rays (primitive integer vectors) of ``{w >= 0 : f . w >= 0 for f in forms}``.
+def extreme_rays_in_orthant(forms: Sequence[IntVector], ambient_dim: int) -> tuple[IntVector, ...]:
+    """Extreme rays (primitive integer vectors, sorted) of ``{w >= 0 : f . w >= 0 for f in forms}``.
 
-    >>> sorted(extreme_rays_in_orthant([(1, 1, -1), (-1, 1, 1), (1, -1, 1)], 3))
-    [(0, 1, 1), (1, 0, 1), (1, 1, 0)]
+    >>> extreme_rays_in_orthant([(1, 1, -1), (-1, 1, 1), (1, -1, 1)], 3)
+    ((0, 1, 1), (1, 0, 1), (1, 1, 0))
     >>> extreme_rays_in_orthant([(-1, -1)], 2)
-    []
+    ()
     """
-    return orthant_double_description(forms, ambient_dim)[0]
-
-
-def orthant_double_description(forms: Sequence[IntVector], ambient_dim: int) -> tuple[list[IntVector], list[int]]:
-    """The extreme rays of ``{w >= 0 : f . w >= 0 for f in forms}`` with their zero sets:
-    bit ``j < n`` of ``zero_sets[i]`` says ``w_j = 0`` at ``rays[i]``, bit ``n + k`` that
-    ``forms[k]`` vanishes there.
-
-    >>> orthant_double_description([(1, -1)], 2)  # (1, 0) has w_1 = 0; (1, 1) is on the form
-    ([(1, 0), (1, 1)], [2, 4])
-    """
-    if _COMPILED is not None:
-        answer = _COMPILED.orthant_double_description(forms, ambient_dim)
-        if answer is not None:
-            return answer
-    return python_orthant_double_description(forms, ambient_dim)
+    return orthant_incidences(forms, ambient_dim)[0]
 
 
 def orthant_incidences(forms: Sequence[IntVector], ambient_dim: int) -> tuple[tuple[IntVector, ...], list[int]]:
     """The extreme rays of ``{w >= 0 : f . w >= 0 for f in forms}``, sorted, and for every
     constraint (``w_j >= 0`` for ``j < n``, then the forms in order) the bit mask of the rays
-    (bit ``i`` for the ``i``-th) at which it vanishes: the zero sets, transposed.
+    (bit ``i`` for the ``i``-th) at which it vanishes: the zero sets, transposed.  Compiled
+    when :data:`COMPILED` and the numbers fit, else :func:`python_orthant_incidences`.
 
     >>> orthant_incidences([(1, -1)], 2)
     (((1, 0), (1, 1)), [0, 1, 2])
@@ -97,8 +84,9 @@ def orthant_incidences(forms: Sequence[IntVector], ambient_dim: int) -> tuple[tu
 
 
 def python_orthant_incidences(forms: Sequence[IntVector], ambient_dim: int) -> tuple[tuple[IntVector, ...], list[int]]:
-    """:func:`orthant_incidences` in Python's unbounded integers."""
-    rays, zero_sets = python_orthant_double_description(forms, ambient_dim)
+    """:func:`orthant_incidences` in Python's unbounded integers (what the compiled version
+    computes when its numbers fit, and the answer when they do not)."""
+    rays, zero_sets = orthant_double_description(forms, ambient_dim)
     order = sorted(range(len(rays)), key=rays.__getitem__)
     masks = [0] * (ambient_dim + len(forms))
     for new, old in enumerate(order):
@@ -110,9 +98,14 @@ def python_orthant_incidences(forms: Sequence[IntVector], ambient_dim: int) -> t
     return tuple(rays[i] for i in order), masks
 
 
-def python_orthant_double_description(forms: Sequence[IntVector], ambient_dim: int) -> tuple[list[IntVector], list[int]]:
-    """:func:`orthant_double_description` in Python's unbounded integers (what the compiled
-    version computes when its numbers fit, and the answer when they do not)."""
+def orthant_double_description(forms: Sequence[IntVector], ambient_dim: int) -> tuple[list[IntVector], list[int]]:
+    """The extreme rays of ``{w >= 0 : f . w >= 0 for f in forms}`` with their zero sets:
+    bit ``j < n`` of ``zero_sets[i]`` says ``w_j = 0`` at ``rays[i]``, bit ``n + k`` that
+    ``forms[k]`` vanishes there.  The reference version, in Python's unbounded integers.
+
+    >>> orthant_double_description([(1, -1)], 2)  # (1, 0) has w_1 = 0; (1, 1) is on the form
+    ([(1, 0), (1, 1)], [2, 4])
+    """
     n = ambient_dim
     rays: list[IntVector] = [tuple(int(i == j) for j in range(n)) for i in range(n)]
     everything = (1 << n) - 1

@@ -23,7 +23,7 @@ from hyperfan.polyhedra import double_description as dd
 from hyperfan.secondary.traversal import secondary_fan
 from hyperfan.surface.library import random_surface, sphere
 
-python_dd = dd.python_orthant_double_description
+python_dd = dd.python_orthant_incidences
 
 
 def _module():
@@ -32,11 +32,6 @@ def _module():
 
 @pytest.fixture(scope="module")
 def compiled():
-    return _module().orthant_double_description
-
-
-@pytest.fixture(scope="module")
-def incidences():
     return _module().orthant_incidences
 
 
@@ -55,21 +50,14 @@ def test_compiled_equals_python_on_random_forms(compiled, case):
     assert compiled(system, n) == python_dd(system, n)
 
 
-@PROPERTY
-@given(forms())
-def test_compiled_incidences_equal_python(incidences, case):
-    system, n = case
-    assert incidences(system, n) == dd.python_orthant_incidences(system, n)
-
-
-def test_compiled_incidences_with_more_rays_than_bits_in_a_word(incidences):
+def test_compiled_incidences_with_more_rays_than_bits_in_a_word(compiled):
     # masks over more than 64 rays are built as Python integers of several words
     rng = random.Random(1)
     seen = 0
     for _ in range(60):
         system = [tuple(rng.randint(-3, 6) for _ in range(7)) for _ in range(rng.randint(5, 40))]
-        answer = dd.python_orthant_incidences(system, 7)
-        assert incidences(system, 7) == answer
+        answer = python_dd(system, 7)
+        assert compiled(system, 7) == answer
         seen = max(seen, len(answer[0]))
     assert seen > 64
 
@@ -81,19 +69,19 @@ def test_compiled_declines_or_agrees_when_numbers_grow(compiled, case):
     system, n = case
     answer = compiled(system, n)
     assert answer is None or answer == python_dd(system, n)
-    assert dd.orthant_double_description(system, n) == python_dd(system, n)
+    assert dd.orthant_incidences(system, n) == python_dd(system, n)
 
 
 def test_compiled_declines_exactly_where_it_must(compiled):
     big = 2**63  # does not fit in a signed 64-bit integer
     assert compiled([(big, -1)], 2) is None
-    assert dd.orthant_double_description([(big, -1)], 2) == python_dd([(big, -1)], 2) == ([(1, 0), (1, big)], [2, 4])
+    assert dd.orthant_incidences([(big, -1)], 2) == python_dd([(big, -1)], 2) == (((1, 0), (1, big)), [0, 1, 2])
     # overflow on the way: the first form makes the ray (2^62 + 1, 2^62), where the second
     # form's value needs 2^124
     assert compiled([(2**62, -(2**62) - 1), (-(2**62), 2**62 - 1)], 2) is None
     # more constraints than bits in a zero set
     many = [(1, 1)] * 63
-    assert compiled(many, 2) is None and dd.orthant_double_description(many, 2) == python_dd(many, 2)
+    assert compiled(many, 2) is None and dd.orthant_incidences(many, 2) == python_dd(many, 2)
     assert compiled(many[:62], 2) == python_dd(many[:62], 2)
 
 
