@@ -41,8 +41,11 @@ REFERENCE = "flint"
 _GROUPS: dict[str, Callable[[str, str], bool]] = {
     "pycddlib": lambda f, fn: f.endswith("hyperfan/polyhedra/cdd_adapter.py"),
     "cones": lambda f, fn: "hyperfan/polyhedra/" in f or f.endswith("hyperfan/numbers/linalg.py"),
-    "edge forms": lambda f, fn: f.endswith("hyperfan/surface/delaunay.py")
-    and fn in {"edge_form", "edge_forms", "normalised_corners", "sign_at", "sign", "__getitem__", "_failing_edges"},
+    "edge forms": lambda f, fn: (
+        f.endswith("hyperfan/surface/delaunay.py")
+        and fn in {"edge_form", "edge_forms", "integer_edge_forms", "normalised_corners", "sign_at", "sign", "__missing__", "_failing_edges"}
+    )
+    or (f.endswith("hyperfan/numbers/__init__.py") and fn in {"primitive_integer_vector", "_primitive_fmpq_vector"}),
     "flips": lambda f, fn: f.endswith("hyperfan/surface/triangulation.py") and fn == "flip",
 }
 
