@@ -131,6 +131,7 @@ def run_one(surface_file: Path, mode: str, timeout: float) -> dict[str, object]:
         "orbits": summary.get("orbits of maximal cones"),
         "load_before": [round(x, 2) for x in load_before],
         "load_after": [round(x, 2) for x in os.getloadavg()],
+        "date": datetime.datetime.now().isoformat(timespec="minutes"),
     }
 
 
@@ -138,7 +139,9 @@ def markdown(results: dict[str, object]) -> str:
     lines = [
         "# Scale benchmark (issue 8)",
         "",
-        f"{results['date']}, {results['machine']['cpus']} cores, shared machine (load averages in scale.json).",
+        f"Written {results['date']}; the runs of "
+        + ", ".join(sorted({str(r.get("date", "before dates were recorded"))[:10] for e in results["surfaces"].values() for r in e["runs"]}))
+        + f" (each run's date and load averages are in scale.json); {results['machine']['cpus']} cores, shared machine.",
         "Times are whole processes (start-up included); memory is the peak RSS of the main process and of the "
         "largest worker.",
         "",

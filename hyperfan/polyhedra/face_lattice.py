@@ -97,8 +97,8 @@ def fan_faces(
     (as many as its dimension above ``bottom_dim``) is simplicial: its facets drop one ray
     each.  Dimensions drop by one at each cover, so no rank is computed.  Each face is
     worked on as a bit mask over the rays of one cone containing it (small integers) and
-    named by the bit mask of its global ray indices only to meet it again from another cone
-    (the answer names it by the set of those indices).  Cost:
+    named by the sorted tuple of its global ray indices only to meet it again from another
+    cone (the answer names it by the set of those indices).  Cost:
     (number of faces) x (facets of a cone containing each) intersections of bit masks.
     Faces below dimension ``lowest`` (default ``bottom_dim``) are not listed.
 
@@ -106,15 +106,15 @@ def fan_faces(
     """
     dims: dict[frozenset[int], int] = {}
     below_of: dict[frozenset[int], set[frozenset[int]]] = {}
-    names: dict[int, frozenset[int]] = {}
+    names: dict[tuple[int, ...], frozenset[int]] = {}
 
-    def named(face: int) -> frozenset[int]:
+    def named(face: tuple[int, ...]) -> frozenset[int]:
         name = names.get(face)
         if name is None:
-            name = names[face] = frozenset(bit_indices(face))
+            name = names[face] = frozenset(face)
         return name
 
-    def visit(face: int, dim: int, children: list[int] | None) -> None:
+    def visit(face: tuple[int, ...], dim: int, children: list[tuple[int, ...]] | None) -> None:
         dims[named(face)] = dim
         if covers and children is not None:
             below_of[named(face)] = {named(c) for c in children}
@@ -130,14 +130,16 @@ def fan_f_vector(cones: Iterable[tuple[Iterable[int], int, Iterable[Iterable[int
 
 
 def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool) -> dict[int, int]:
-    # A face is named by the bit mask of its global ray indices (bit r for ray r) and worked on
-    # as a mask over the rays of one cone containing it, its host.  ``visit(face, dim,
+    # A face is named by the sorted tuple of its global ray indices and worked on as a mask
+    # over the rays of one cone containing it, its host, whose rays are kept sorted so that the
+    # name of a sub-face is read off its mask.  (Bit masks over all rays as names are quicker on
+    # small fans but take kilobytes each on a fan with 10^4 rays.)  ``visit(face, dim,
     # children)`` is called on every face (if given); the number of faces of each dimension is
     # returned.
-    hosts: list[tuple[tuple[int, ...], list[int]]] = []  # per host: the bit of each of its rays, its facets as local masks
-    pending: dict[int, dict[int, tuple[int, int]]] = {}  # dim -> face -> (host, local mask)
+    hosts: list[tuple[tuple[int, ...], list[int]]] = []  # per host: its sorted global rays, its facets as local masks
+    pending: dict[int, dict[tuple[int, ...], tuple[int, int]]] = {}  # dim -> face -> (host, local mask)
     for rays, dim, facets in cones:
-        ids = tuple(rays)
+        ids = tuple(sorted(rays))
         local = {r: i for i, r in enumerate(ids)}
         masks = []
         for f in facets:
@@ -145,12 +147,10 @@ def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool)
             for r in f:
                 m |= 1 << local[r]
             masks.append(m)
-        bits = tuple(1 << r for r in ids)
-        face = sum(bits)
         level = pending.setdefault(dim, {})
-        if face not in level:
-            hosts.append((bits, masks))
-            level[face] = (len(hosts) - 1, (1 << len(ids)) - 1)
+        if ids not in level:
+            hosts.append((ids, masks))
+            level[ids] = (len(hosts) - 1, (1 << len(ids)) - 1)
     counts: dict[int, int] = {}
     for dim in range(max(pending, default=lowest), lowest - 1, -1):
         level = pending.pop(dim, {})
@@ -162,13 +162,13 @@ def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool)
                 if visit is not None:
                     visit(face, dim, None)
                 continue
-            bits, facets = hosts[host]
+            ids, facets = hosts[host]
             children = []
             if mask.bit_count() == dim - bottom_dim:  # simplicial: drop one ray
                 rest = mask
-                while rest:
+                for j in range(len(face)):  # face[j] is the ray of the j-th set bit of mask
                     low = rest & -rest
-                    child = face ^ bits[low.bit_length() - 1]
+                    child = face[:j] + face[j + 1 :]
                     if child not in following:
                         following[child] = (host, mask ^ low)
                     if with_children:
@@ -185,9 +185,7 @@ def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool)
                     else:
                         below.append(c)
                 for c in below:
-                    child = face
-                    for i in bit_indices(mask ^ c):  # usually a ray or two fewer
-                        child ^= bits[i]
+                    child = tuple([ids[i] for i in bit_indices(c)])
                     if child not in following:
                         following[child] = (host, c)
                     children.append(child)
