@@ -31,7 +31,7 @@ Usage (from the repository root)::
     python3 benchmarks/bench_scale.py                    # everything; 10-40 minutes, depending on the load
     python3 benchmarks/bench_scale.py --quick            # sphere6 and the generic 5-punctured sphere
     python3 benchmarks/bench_scale.py --surfaces sphere7 --modes symmetry,plain
-    python3 benchmarks/bench_scale.py --surfaces sphere8 --modes plain,symmetry   # 148,700 cones; about 14 minutes
+    python3 benchmarks/bench_scale.py --surfaces sphere8 --modes plain,symmetry   # 148,700 cones; about 8 minutes
 
 Results go to ``benchmarks/results/scale.json`` and ``benchmarks/results/scale.md``.
 """
