@@ -204,8 +204,8 @@ class Session:
             raise InputError(f"there is no facet {k}: facets are 0..{len(cone.facets) - 1}")
         if self.cone.facet_in_orthant_boundary(k):
             raise InputError(f"facet {k} lies in the orthant's boundary (a coordinate is 0): nothing is on its other side")
-        point = cone.facet_interior_point(k)
-        new, flips = flip_to_delaunay(self.current, PerturbedWeight(point, tuple(-x for x in cone.facets[k])))
+        across, flips = self.cone.cross(k)
+        new = across.triangulation
         self.say(f"crossed facet {k} by flipping {' '.join(map(str, flips)) or 'nothing'}")
         self.change(f"cross {k} (flips {' '.join(map(str, flips))})", new)
 

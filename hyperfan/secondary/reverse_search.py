@@ -76,11 +76,10 @@ from typing import Any, Callable, Iterable, Optional, Sequence
 from ..errors import InternalError
 from ..numbers import dot
 from ..polyhedra.cone import Cone
-from ..surface.delaunay import PerturbedWeight, delaunay_with_integer_forms
 from ..surface.formats import from_data, to_data
 from ..numbers import get_backend
 from ..surface.triangulation import DecoratedTriangulation, parse_cycles
-from .traversal import FanCone, FanFacet, SurfaceFan, _check_neighbour, first_maximal_cone
+from .traversal import FanCone, FanFacet, SurfaceFan, first_maximal_cone
 from .triangulation_cone import TriangulationCone
 
 __all__ = [
@@ -245,12 +244,7 @@ def expand(
         if faces_root(normal, q):
             facets.append((normal, local, False, weak, None))
             continue
-        point = cone.facet_interior_point(i)
-        crossed, flips, forms = delaunay_with_integer_forms(
-            tc.triangulation, PerturbedWeight(point, tuple(-x for x in normal)), forms=tc.integer_forms
-        )
-        other = TriangulationCone(crossed, forms)
-        _check_neighbour(cone, i, other.cone)
+        other, flips = tc.cross(i)
         if inspect and len(flips) > 1:
             lower.extend(_intermediates(tc.triangulation, flips))
         facets.append((normal, local, False, weak, tuple(flips)))

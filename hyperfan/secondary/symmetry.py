@@ -69,12 +69,12 @@ from typing import Any, Callable, Iterable, Optional, Sequence
 
 from .. import __version__
 from ..errors import InternalError
-from ..surface.delaunay import PerturbedWeight, delaunay_with_integer_forms, edge_forms, flip_to_delaunay
+from ..surface.delaunay import edge_forms, flip_to_delaunay
 from ..surface.formats import from_data, to_data
 from ..surface.triangulation import DecoratedTriangulation
 from .checkpoint import atomic_write_text
 from .reverse_search import ConeRecord, act, assemble_fan
-from .traversal import SurfaceFan, _check_neighbour, epstein_penner_cells, first_maximal_cone
+from .traversal import SurfaceFan, epstein_penner_cells, first_maximal_cone
 from .triangulation_cone import TriangulationCone
 
 __all__ = [
@@ -532,13 +532,8 @@ def symmetric_fan(
             facet = frozenset(cone.rays[j] for j in cone.facet_incidences[i])
             if owners[facet] - {own}:
                 continue  # the cone across is known (a member of a known orbit)
-            point = cone.facet_interior_point(i)
-            crossed, flip_list, forms = delaunay_with_integer_forms(
-                tc.triangulation, PerturbedWeight(point, tuple(-x for x in normal)), forms=tc.integer_forms
-            )
+            other, flip_list = tc.cross(i)
             crossings += 1
-            other = TriangulationCone(crossed, forms)
-            _check_neighbour(cone, i, other.cone)
             flips[i] = tuple(flip_list)
             key = orbit_key(other.cone.rays, perms)
             if key in orbit_of:

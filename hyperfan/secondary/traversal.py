@@ -26,7 +26,6 @@ from __future__ import annotations
 import time
 from collections import deque
 from dataclasses import dataclass, field
-from operator import mul
 from typing import Callable, NamedTuple, Optional
 
 from ..cached import cached_property
@@ -34,7 +33,7 @@ from ..errors import InternalError
 from ..gc_pause import paused_garbage_collector
 from ..polyhedra.cone import Cone
 from ..polyhedra.face_lattice import bit_indices, fan_f_vector, fan_faces
-from ..surface.delaunay import PerturbedWeight, delaunay_with_integer_forms, flip_to_delaunay
+from ..surface.delaunay import PerturbedWeight, flip_to_delaunay
 from ..surface.triangulation import DecoratedTriangulation, half_edge_label
 from .triangulation_cone import TriangulationCone
 
@@ -268,12 +267,7 @@ def _secondary_fan(surface: DecoratedTriangulation, progress: ProgressCallback |
             if others and not cross_every_facet:
                 records.append(FanFacet(rays, normal, others[0], weak))  # crossed from the other side
                 continue
-            point = cone.facet_interior_point(i)
-            crossed, flips, forms = delaunay_with_integer_forms(
-                tc.triangulation, PerturbedWeight(point, tuple(-x for x in normal)), forms=tc.integer_forms
-            )
-            other = TriangulationCone(crossed, forms)
-            _check_neighbour(cone, i, other.cone)
+            other, flips = tc.cross(i)
             key = other.cone.key
             if key in index_of:
                 neighbour = index_of[key]
@@ -293,18 +287,6 @@ def _secondary_fan(surface: DecoratedTriangulation, progress: ProgressCallback |
     owners.clear()
     index_of.clear()
     return _canonical_fan(surface, found, ray_lists, facets, ray_index, time.perf_counter() - started)
-
-
-def _check_neighbour(cone: Cone, facet: int, other: Cone) -> None:
-    if not other.is_full_dimensional:
-        raise InternalError("crossing a facet led to a triangulation whose cone is not full-dimensional")
-    on_other = set(other.rays)
-    if any(cone.rays[j] not in on_other for j in bit_indices(cone.facet_masks[facet])):
-        raise InternalError("the cone across a facet does not have that facet's rays as rays")
-    normal = cone.facets[facet]
-    side = [sum(map(mul, normal, r)) for r in other.rays]
-    if any(v > 0 for v in side) or not any(side):
-        raise InternalError("the cone across a facet is not on the facet's far side")
 
 
 def _canonical_fan(surface, found, ray_lists, facets, ray_index, seconds) -> SurfaceFan:

@@ -13,12 +13,15 @@ lower-dimensional or ``{0}`` (thesis, section 5.2).
 
 from __future__ import annotations
 
+from operator import mul
 from typing import Any
 
 from ..cached import cached_property
+from ..errors import InternalError
 from ..numbers import dot, primitive_integer_vector
 from ..polyhedra.cone import Cone
-from ..surface.delaunay import edge_forms, integer_edge_forms
+from ..polyhedra.face_lattice import bit_indices
+from ..surface.delaunay import PerturbedWeight, delaunay_with_integer_forms, edge_forms, integer_edge_forms
 from ..surface.triangulation import DecoratedTriangulation
 
 __all__ = ["TriangulationCone", "triangulation_cone"]
@@ -93,6 +96,20 @@ class TriangulationCone:
         for derived in ("forms", "integer_forms", "_cone_and_edge_masks", "edge_masks"):
             self.__dict__.pop(derived, None)  # recomputed from the triangulation if asked for again
 
+    def cross(self, index: int) -> tuple["TriangulationCone", list[int]]:
+        """The maximal cone across facet ``index`` and the flips that lead to its triangulation:
+        the perturbed flip algorithm from the facet's interior point, pushed off it to the far
+        side (mathematics.md).  Checked: the cone reached is full-dimensional, on the far side,
+        and has the facet's rays."""
+        cone = self.cone
+        normal = cone.facets[index]
+        crossed, flips, forms = delaunay_with_integer_forms(
+            self.triangulation, PerturbedWeight(cone.facet_interior_point(index), tuple(-x for x in normal)), forms=self.integer_forms
+        )
+        other = TriangulationCone(crossed, forms)
+        _check_neighbour(cone, index, other.cone)
+        return other, flips
+
     def facet_in_orthant_boundary(self, index: int) -> bool:
         """Whether the facet lies in a coordinate hyperplane ``w_v = 0``."""
         if self.cone.is_full_dimensional:
@@ -100,6 +117,18 @@ class TriangulationCone:
             normal = self.cone.facets[index]
             return normal.count(0) == len(normal) - 1 and 1 in normal
         return 0 in self.cone.facet_interior_point(index)  # an interior point has w_v = 0 iff all of it has
+
+
+def _check_neighbour(cone: Cone, facet: int, other: Cone) -> None:
+    if not other.is_full_dimensional:
+        raise InternalError("crossing a facet led to a triangulation whose cone is not full-dimensional")
+    on_other = set(other.rays)
+    if any(cone.rays[j] not in on_other for j in bit_indices(cone.facet_masks[facet])):
+        raise InternalError("the cone across a facet does not have that facet's rays as rays")
+    normal = cone.facets[facet]
+    side = [sum(map(mul, normal, r)) for r in other.rays]
+    if any(v > 0 for v in side) or not any(side):
+        raise InternalError("the cone across a facet is not on the facet's far side")
 
 
 def triangulation_cone(triangulation: DecoratedTriangulation) -> TriangulationCone:
