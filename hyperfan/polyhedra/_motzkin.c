@@ -309,10 +309,10 @@ done:
 
 /* Parse (forms, n), run the double description; 1 with the rays in *result, 0 when it
  * declines (None is the answer), -1 on an error. */
-static int run(PyObject *args, const char *format, int *n_out, Py_ssize_t *k_out, RaySet *result) {
+static int run(PyObject *args, int *n_out, Py_ssize_t *k_out, RaySet *result) {
     PyObject *forms;
     int n;
-    if (!PyArg_ParseTuple(args, format, &forms, &n))
+    if (!PyArg_ParseTuple(args, "Oi:orthant_incidences", &forms, &n))
         return -1;
     if (n < 1) {
         PyErr_SetString(PyExc_ValueError, "the ambient dimension must be positive");
@@ -347,7 +347,7 @@ static PyObject *orthant_incidences(PyObject *module, PyObject *args) {
     RaySet result = {0};
     int n;
     Py_ssize_t k;
-    int status = run(args, "Oi:orthant_incidences", &n, &k, &result);
+    int status = run(args, &n, &k, &result);
     if (status <= 0) {
         if (status < 0)
             return NULL;

@@ -23,14 +23,13 @@ True
 
 from __future__ import annotations
 
-from functools import lru_cache
 from typing import Any, Iterable, Sequence
 
 from ..cached import cached_property
 from ..errors import InputError
 from ..numbers import dot, primitive_integer_vector
 from ..numbers.linalg import canonical_basis, kernel, products, project_orthogonally, rank
-from .double_description import orthant_incidences
+from .double_description import orthant_incidences, unit_vectors
 from .face_lattice import FaceLattice, bit_indices, build_face_lattice, cone_faces
 
 IntVector = tuple[int, ...]
@@ -48,11 +47,6 @@ def _integer_vectors(vectors: Iterable[Sequence[Any]], ambient_dim: int | None, 
             raise InputError(f"{what} {list(v)} has {len(vec)} coordinates, expected {ambient_dim}")
         result.append(vec)
     return result, ambient_dim
-
-
-@lru_cache(maxsize=None)
-def _unit_vectors(n: int) -> tuple[IntVector, ...]:
-    return tuple(tuple(int(i == j) for j in range(n)) for i in range(n))
 
 
 class Cone:
@@ -151,7 +145,7 @@ class Cone:
         cone.ambient_dim = n
         cone.lineality = ()
         cone.rays = rays  # sorted, primitive and distinct already
-        cone._candidates = (*nonzero, *_unit_vectors(n))
+        cone._candidates = (*nonzero, *unit_vectors(n))
         cone._candidate_masks = (*form_masks, *constraint_masks[:n])
         if rays and everything not in constraint_masks:
             # No constraint vanishes on the whole cone, so the sum of its rays satisfies every
@@ -165,7 +159,7 @@ class Cone:
     @classmethod
     def orthant(cls, ambient_dim: int) -> "Cone":
         """The closed positive orthant of R^n."""
-        unit = _unit_vectors(ambient_dim)
+        unit = unit_vectors(ambient_dim)
         return cls(unit, [], unit, ambient_dim)
 
     # -- derived data ---------------------------------------------------------------------
@@ -218,8 +212,7 @@ class Cone:
         for); the facets become the candidates."""
         self._candidates = self.facets
         self._candidate_masks = None
-        for derived in ("facet_incidences",):
-            self.__dict__.pop(derived, None)
+        self.__dict__.pop("facet_incidences", None)
 
     def _tight_masks(self) -> list[int]:
         masks = []

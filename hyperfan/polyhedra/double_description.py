@@ -32,13 +32,14 @@ from __future__ import annotations
 
 import math
 import os
+from functools import lru_cache
 from operator import mul
 from types import ModuleType
 from typing import Optional, Sequence
 
 IntVector = tuple[int, ...]
 
-__all__ = ["extreme_rays_in_orthant", "orthant_incidences", "python_orthant_incidences", "orthant_double_description", "add_inequality", "COMPILED"]
+__all__ = ["extreme_rays_in_orthant", "orthant_incidences", "python_orthant_incidences", "orthant_double_description", "add_inequality", "unit_vectors", "COMPILED"]
 
 
 def _compiled_module() -> Optional[ModuleType]:
@@ -49,6 +50,12 @@ def _compiled_module() -> Optional[ModuleType]:
     except ImportError:  # built without a C compiler: the Python version does everything
         return None
     return _motzkin
+
+
+@lru_cache(maxsize=None)
+def unit_vectors(n: int) -> tuple[IntVector, ...]:
+    """The unit vectors of R^n, the extreme rays of the orthant."""
+    return tuple(tuple(int(i == j) for j in range(n)) for i in range(n))
 
 
 _COMPILED = _compiled_module()
@@ -107,7 +114,7 @@ def orthant_double_description(forms: Sequence[IntVector], ambient_dim: int) -> 
     ([(1, 0), (1, 1)], [2, 4])
     """
     n = ambient_dim
-    rays: list[IntVector] = [tuple(int(i == j) for j in range(n)) for i in range(n)]
+    rays: list[IntVector] = list(unit_vectors(n))
     everything = (1 << n) - 1
     zero_sets = [everything ^ (1 << i) for i in range(n)]
     for k, form in enumerate(forms):

@@ -202,13 +202,7 @@ class _CornersOnDemand(dict):
         self.t, self.sums = t, t.angle_sums()
 
     def __missing__(self, g: int) -> Any:
-        # corner(g) / S_v = l(g) / (l(next g) l(prev g) S_v), v = tail(prev g); inlined
-        t = self.t
-        lengths, ng = t.lengths, t._next[g]
-        pg = t._next[ng]
-        k = self[g] = lengths[g if g >= 0 else ~g] / (
-            lengths[ng if ng >= 0 else ~ng] * lengths[pg if pg >= 0 else ~pg] * self.sums[t._tail[pg]]
-        )
+        k = self[g] = self.t.corner(g) / self.sums[self.t.corner_vertex(g)]
         return k
 
     def flipped(self, t: DecoratedTriangulation, e: int) -> None:

@@ -128,16 +128,21 @@ class DecoratedTriangulation:
         """From cycle notation, e.g. ``"(0,1,2)(~0,~2,~1)"``, and lengths indexed by edge."""
         return cls(parse_cycles(triangulation), lengths, punctures, backend)
 
-    def _replace(self, faces: Sequence[Face], lengths: tuple, tails: tuple) -> "DecoratedTriangulation":
+    def _replace(
+        self, faces: Sequence[Face], lengths: tuple, tails: tuple, nxt: Sequence[int] | None = None, face_of: Sequence[int] | None = None
+    ) -> "DecoratedTriangulation":
+        # ``nxt`` and ``face_of``: the next permutation and face of each half-edge of ``faces``,
+        # when the caller has them (a flip updates six entries); else rebuilt from ``faces``.
         new = DecoratedTriangulation.__new__(DecoratedTriangulation)
         new.backend = self.backend
         new.num_edges = self.num_edges
         new.faces = tuple(faces)
-        nxt = [0] * (2 * self.num_edges)
-        face_of = [0] * (2 * self.num_edges)
-        for index, (a, b, c) in enumerate(new.faces):
-            nxt[a], nxt[b], nxt[c] = b, c, a
-            face_of[a] = face_of[b] = face_of[c] = index
+        if nxt is None or face_of is None:
+            nxt = [0] * (2 * self.num_edges)
+            face_of = [0] * (2 * self.num_edges)
+            for index, (a, b, c) in enumerate(new.faces):
+                nxt[a], nxt[b], nxt[c] = b, c, a
+                face_of[a] = face_of[b] = face_of[c] = index
         new._next = tuple(nxt)
         new._face = tuple(face_of)
         new.lengths = lengths
@@ -285,9 +290,7 @@ class DecoratedTriangulation:
         nxt[~e], nxt[b], nxt[c] = b, c, ~e
         face_of = list(self._face)
         face_of[d], face_of[b] = left, right
-        new = DecoratedTriangulation.__new__(DecoratedTriangulation)
-        new.backend, new.num_edges, new.faces, new.lengths = self.backend, self.num_edges, tuple(faces), tuple(lengths)
-        new._next, new._face, new._tail = tuple(nxt), tuple(face_of), tuple(tails)
+        new = self._replace(faces, tuple(lengths), tuple(tails), nxt, face_of)
         for kept in ("_angle_sums", "num_punctures"):  # flips keep the punctures and angle sums (Penner)
             if kept in self.__dict__:
                 new.__dict__[kept] = self.__dict__[kept]
