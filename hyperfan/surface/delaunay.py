@@ -26,7 +26,6 @@ signs are decided lexicographically and exactly: only an identically zero form i
 from __future__ import annotations
 
 from dataclasses import dataclass
-from operator import mul
 from typing import Any, Sequence, Union
 
 from ..errors import InputError, InternalError
@@ -146,7 +145,8 @@ def _exact_vector(t: DecoratedTriangulation, vector: Sequence[Any], what: str) -
 
 
 def _check_weight(t: DecoratedTriangulation, weight: Weight) -> Weight:
-    """``weight`` in ``t``'s numbers, checked to be a positive weight (for small t if perturbed)."""
+    """``weight`` made exact (:func:`_exact_weight`), checked to be a positive weight (for
+    small t if perturbed)."""
     weight = _exact_weight(t, weight)
     if isinstance(weight, PerturbedWeight):
         p, d = weight.base, weight.direction
@@ -224,16 +224,10 @@ def delaunay_with_integer_forms(
     the integer forms (positive multiples of the exact ones).
     """
     weight = _check_weight(t, weight)
-    if isinstance(weight, PerturbedWeight):
-        sign = weight.sign
-    else:
-        def sign(form: IntForm) -> int:
-            value = sum(map(mul, form, weight))
-            return 1 if value > 0 else -1 if value < 0 else 0
     flips: list[int] = []
     current = t
     forms = list(integer_edge_forms(t) if forms is None else forms)
-    signs = [sign(f) for f in forms]
+    signs = [sign_at(f, weight) for f in forms]
     corners = _CornersOnDemand(t)
     while True:
         if -1 not in signs:
@@ -249,4 +243,4 @@ def delaunay_with_integer_forms(
         for h in (bad, current.next(bad), current.prev(bad), current.next(~bad), current.prev(~bad)):
             e = current.edge(h)
             forms[e] = primitive_integer_vector(edge_form(current, e, corners))
-            signs[e] = sign(forms[e])
+            signs[e] = sign_at(forms[e], weight)
