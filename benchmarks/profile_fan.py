@@ -37,7 +37,7 @@ PHASES = [
     ("cone of a triangulation (double description, incidences)", "polyhedra/cone.py", ("in_orthant_with_incidences",)),
     ("  compiled double description (_motzkin.c)", "~", ("<built-in method hyperfan.polyhedra._motzkin.orthant_incidences>",)),
     ("facets of cones (Cone._facet_data, from the zero sets)", "polyhedra/cone.py", ("_facet_data",)),
-    ("neighbour checks (_check_neighbour)", "secondary/traversal.py", ("_check_neighbour",)),
+    ("neighbour checks (_check_neighbour)", "secondary/triangulation_cone.py", ("_check_neighbour",)),
     ("weakly Delaunay edges per facet", "secondary/triangulation_cone.py", ("weakly_delaunay_on_facet",)),
     ("registering new cones (discover)", "secondary/traversal.py", ("discover",)),
     ("canonical numbering (_canonical_fan)", "secondary/traversal.py", ("_canonical_fan",)),

@@ -98,7 +98,6 @@ def test_surfaces_can_be_built_in_either_backend():
 def test_numbers_of_more_than_4300_digits_print_parse_and_cross_pycddlib():
     # Python refuses decimal conversions of such integers by default; generic surfaces make
     # them (rays of thousands of bits, polytopality LPs of 10^4 digits), so hyperfan lifts it.
-    from hyperfan.numbers import format_rational, parse_rational
     from hyperfan.polyhedra.cone import Cone
 
     huge = 7 ** 6000  # 5071 digits
