@@ -4,6 +4,8 @@
 >>> fan = hyperfan.secondary_fan(hyperfan.library.tetrahedron())
 >>> len(fan.maximal_cones), fan.f_vector
 (47, (42, 132, 138, 47))
+>>> isinstance(fan, hyperfan.Fan), hyperfan.verify(fan).is_valid
+(True, True)
 
 The core (numbers, surfaces, cones, fans, traversal) imports neither plotting nor the CLI.
 The names below are imported on first use (PEP 562), so that ``hyperfan fan`` loads only
@@ -25,6 +27,16 @@ _PUBLIC = {
     "get_backend": ".numbers",
     "parse_rational": ".numbers",
     "Cone": ".polyhedra.cone",
+    "Fan": ".polyhedra.fan",
+    "FanCone": ".polyhedra.fan",
+    "FanFacet": ".polyhedra.fan",
+    "verify": ".polyhedra.verify",
+    "polytopality": ".polyhedra.polytopal",
+    "read_fan": ".io",
+    "write_fan": ".io",
+    "PlanarFan": ".planar.fan",
+    "PointConfiguration": ".planar.points",
+    "planar_fan": ".planar.fan",
     "library": ".surface.library",
     "PerturbedWeight": ".surface.delaunay",
     "edge_forms": ".surface.delaunay",
@@ -38,6 +50,9 @@ _PUBLIC = {
     "triangulation_cone": ".secondary.triangulation_cone",
 }
 
+# public names defined under another name in their module
+_ALIASES = {"planar_fan": "secondary_fan"}
+
 __all__ = sorted(_PUBLIC)
 
 
@@ -48,7 +63,7 @@ def __getattr__(name: str) -> Any:
     if name == "library":
         value: Any = importlib.import_module(module, __name__)
     else:
-        value = getattr(importlib.import_module(module, __name__), name)
+        value = getattr(importlib.import_module(module, __name__), _ALIASES.get(name, name))
     globals()[name] = value
     return value
 

@@ -29,6 +29,7 @@ from pathlib import Path
 from typing import Any, Callable, Sequence
 
 from ..errors import InternalError
+from ..io.atomic import atomic_write
 from ..numbers import get_backend
 from ..secondary.traversal import secondary_fan
 from .workloads import PTOLEMY_LENGTHS, Workload, flip_bit_series
@@ -317,7 +318,7 @@ def write_report(report: dict[str, Any], directory: str | Path) -> tuple[Path, P
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     json_path, csv_path = directory / "backends.json", directory / "backends.csv"
-    json_path.write_text(json.dumps(report, indent=1) + "\n")
+    atomic_write(json_path, json.dumps(report, indent=1) + "\n")
     backends = report["backends"]
     machine = "; ".join(f"{k}={v}" for k, v in report["machine"].items() if k != "note")
     buffer = io.StringIO()
@@ -331,7 +332,7 @@ def write_report(report: dict[str, Any], directory: str | Path) -> tuple[Path, P
             [row["name"], row["kind"], row["surface"] or "", _size(row), *(f"{row['ratios'][b]:.4f}" for b in backends),
              *(f"{row['seconds'][b]:.6f}" for b in backends), _share(row), report["command"], report["date"], machine]
         )
-    csv_path.write_text(buffer.getvalue())
+    atomic_write(csv_path, buffer.getvalue())
     return json_path, csv_path
 
 

@@ -124,7 +124,7 @@ def fan_fingerprint(fan: SurfaceFan) -> tuple:
             c.removed_edges,
             tuple((tuple(sorted(f.rays)), f.normal, f.neighbour, f.weakly_delaunay, f.flip_sequence) for f in c.facets),
         )
-        for c in fan.maximal_cones
+        for c in fan.fan_cones
     )
     return (tuple(fan.rays), fan.f_vector, cones)
 
@@ -171,8 +171,8 @@ def ptolemy_workload(flips: int) -> Workload:
 
 def edge_inequality_workload(path: str, weights: int = 8) -> Workload:
     fan = reference_fan(path)
-    triangulations = [c.triangulation for c in fan.maximal_cones]
-    points = [c.cone.relative_interior_point() for c in fan.maximal_cones[:weights]]
+    triangulations = [c.triangulation for c in fan.fan_cones]
+    points = [c.relative_interior_point() for c in fan.maximal_cones[:weights]]
 
     def run(ts: list[DecoratedTriangulation]) -> tuple:
         return tuple(tuple(sign_at(form, w) for form in edge_forms(t) for w in points) for t in ts)
@@ -193,7 +193,7 @@ def edge_inequality_workload(path: str, weights: int = 8) -> Workload:
 def flip_algorithm_workload(path: str) -> Workload:
     fan = reference_fan(path)
     surface = read_surface(path)
-    points = [c.cone.relative_interior_point() for c in fan.maximal_cones]
+    points = [c.relative_interior_point() for c in fan.maximal_cones]
 
     def run(start: DecoratedTriangulation) -> tuple:
         return tuple(tuple(flip_to_delaunay(start, w)[1]) for w in points)
@@ -214,7 +214,7 @@ def flip_algorithm_workload(path: str) -> Workload:
 def cone_conversion_workload(path: str, through: str) -> Workload:
     """``through="pycddlib"`` (``Cone.from_inequalities``) or ``"hyperfan"`` (``Cone.in_orthant``)."""
     fan = reference_fan(path)
-    triangulations = [c.triangulation for c in fan.maximal_cones]
+    triangulations = [c.triangulation for c in fan.fan_cones]
     n = fan.ambient_dim
     orthant = [tuple(int(i == j) for j in range(n)) for i in range(n)]
 

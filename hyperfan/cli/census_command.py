@@ -8,6 +8,7 @@ import sys
 from dataclasses import asdict
 
 from ..secondary.census import format_table, read_spec, run_census
+from ..io.atomic import atomic_write
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -39,10 +40,7 @@ def run(args: argparse.Namespace) -> int:
     table = format_table(rows)
     print(table, end="")
     if args.output:
-        with open(args.output, "w") as handle:
-            json.dump({"format": "hyperfan-census/1", "rows": [asdict(r) for r in rows]}, handle, indent=1)
-            handle.write("\n")
+        atomic_write(args.output, json.dumps({"format": "hyperfan-census/1", "rows": [asdict(r) for r in rows]}, indent=1) + "\n")
     if args.markdown:
-        with open(args.markdown, "w") as handle:
-            handle.write(table)
+        atomic_write(args.markdown, table)
     return 0

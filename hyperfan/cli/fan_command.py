@@ -10,7 +10,7 @@ import time
 
 from ..numbers import DEFAULT_BACKEND, available_backends
 from ..errors import FormatError
-from ..secondary.fan_file import write_fan
+from ..io import write_fan
 from ..secondary.traversal import secondary_fan
 from .fan_scale import add_scale_arguments, run_scale, uses_scale
 from ..surface.formats import read_surface
@@ -24,7 +24,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "exactly, print a summary and optionally write the fan file (format hyperfan-fan/1).",
     )
     fan.add_argument("surface", help="surface file (hyperfan, half-edge or polymake JSON)")
-    fan.add_argument("-o", "--output", help="write the fan to this JSON file")
+    fan.add_argument("-o", "--output", help="write the fan to this file (a name ending in .jsonl: the streamed format)")
+    fan.add_argument(
+        "--format", choices=["hyperfan", "polymake", "gfan"], default=None,
+        help="format of the fan file (default hyperfan-fan/1, or the stream for .jsonl); polymake and gfan files "
+        "record the support, the positive orthant",
+    )
     fan.add_argument(
         "--check", action="store_true", help="cross every interior facet and check where it leads (slower self-test)"
     )
@@ -69,6 +74,14 @@ def check_writable(path: str | None) -> None:
         raise FormatError(f"cannot write {path}: the folder {folder} is not writable")
 
 
+def output_format(args: argparse.Namespace) -> str:
+    """The format ``-o`` writes: ``--format``, else the stream for a ``.jsonl`` name, else
+    hyperfan's JSON."""
+    if args.format is not None:
+        return args.format
+    return "jsonl" if args.output and args.output.endswith(".jsonl") else "hyperfan"
+
+
 def run_fan(args: argparse.Namespace) -> int:
     check_writable(args.output)
     surface = read_surface(args.surface)
@@ -86,6 +99,6 @@ def run_fan(args: argparse.Namespace) -> int:
     print(f"{'arithmetic:':32} {fan.surface.backend.name}")
     if args.output:
         command = "hyperfan fan " + " ".join(shlex.quote(a) for a in sys.argv[2:]) if len(sys.argv) > 2 else None
-        write_fan(fan, args.output, command=command)
+        write_fan(fan, args.output, output_format(args), command=command)
         print(f"{'written:':32} {args.output}")
     return 0

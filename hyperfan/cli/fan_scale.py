@@ -9,7 +9,7 @@ import shlex
 import sys
 
 from ..errors import InputError
-from ..secondary.fan_file import write_fan
+from ..io import write_fan
 
 __all__ = ["add_scale_arguments", "uses_scale", "run_scale"]
 
@@ -80,27 +80,33 @@ def run_scale(surface, args: argparse.Namespace, progress) -> int:
     if args.check:
         raise InputError("--check is a self-test of the plain traversal; leave out the scale options")
     command = "hyperfan fan " + " ".join(shlex.quote(a) for a in sys.argv[2:]) if len(sys.argv) > 2 else None
-    streamed = bool(args.output) and args.output.endswith(".jsonl")
+    streamed = bool(args.output) and args.output.endswith(".jsonl") and args.format is None
     if args.symmetry:
         return _run_symmetric(surface, args, command, streamed, progress)
     return _run_reverse_search(surface, args, command, streamed, progress)
 
 
-def _write(fan, output: str | None, command: str | None, streamed: bool, root_point=()) -> None:
+def fan_root(fan) -> tuple[int, ...]:
+    from ..secondary.reverse_search import root_of
+
+    return root_of(fan.surface)[1]
+
+
+def _write(fan, output: str | None, command: str | None, streamed: bool, root_point=(), fmt: str = "hyperfan") -> None:
     if not output:
         return
     if streamed:
-        from ..secondary.fan_stream import write_stream
-        from ..secondary.reverse_search import records_of_fan
+        from ..io.stream import write_stream
+        from ..secondary.records import records_of_fan
 
-        write_stream(output, fan.surface, tuple(root_point), records_of_fan(fan))
+        write_stream(output, fan.surface, tuple(root_point or fan_root(fan)), records_of_fan(fan))
     else:
-        write_fan(fan, output, command=command)
+        write_fan(fan, output, fmt, command=command)
     _print("written", output)
 
 
 def _run_reverse_search(surface, args: argparse.Namespace, command: str | None, streamed: bool, progress) -> int:
-    from ..secondary.fan_stream import stream_summary
+    from ..io.stream import stream_summary
     from ..secondary.parallel import peak_memory_mib, run_reverse_search
 
     stream = args.output if (streamed and args.checkpoint) else None
@@ -139,7 +145,7 @@ def _run_reverse_search(surface, args: argparse.Namespace, command: str | None, 
     workers = f" (largest worker {memory['largest child']} MiB)" if run.kind != "serial" else ""
     _print("peak memory", f"{memory['main']} MiB{workers}")
     if run.fan is not None:
-        _write(run.fan, args.output, command, streamed, run.root_point)
+        _write(run.fan, args.output, command, streamed, run.root_point, args.format or "hyperfan")
     elif args.output:
         _print("written", args.output)
     if args.checkpoint:
@@ -148,18 +154,18 @@ def _run_reverse_search(surface, args: argparse.Namespace, command: str | None, 
 
 
 def _run_symmetric(surface, args: argparse.Namespace, command: str | None, streamed: bool, progress) -> int:
-    from ..secondary.symmetry import symmetric_fan, write_orbits
+    from ..secondary.orbits import symmetric_fan
 
     try:
-        result = symmetric_fan(surface, progress=progress)
+        fan = symmetric_fan(surface, progress=progress)
     finally:
         progress.close()
-    for key, value in result.summary().items():
+    for key, value in fan.summary().items():
         _print(key, value)
     if args.output:
         if args.orbits:
-            write_orbits(result, args.output, command=command)
+            write_fan(fan, args.output, "orbits", command=command)
             _print("written", args.output)
         else:
-            _write(result.fan, args.output, command, streamed)
+            _write(fan, args.output, command, streamed, (), args.format or "hyperfan")
     return 0

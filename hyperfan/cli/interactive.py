@@ -73,7 +73,7 @@ class Session:
         self.current = surface
         self.steps: list[tuple[str, DecoratedTriangulation]] = []  # (what was done, the surface before it)
         self.out = out
-        self.fan = fan  # FanData, to name cones
+        self.fan = fan  # FanSection, to name cones
         self._cone: TriangulationCone | None = None
         self.commands: dict[str, Callable[[list[str]], None]] = {
             "flip": self.cmd_flip,
@@ -109,7 +109,7 @@ class Session:
             return None
         rays = frozenset(self.cone.cone.rays)
         for index, cone in enumerate(self.fan.cones):
-            if frozenset(self.fan.rays[i] for i in cone.rays) == rays:
+            if frozenset(self.fan.rays[i] for i in cone.ray_indices) == rays:
                 return self.fan.labels[index]
         return None
 
@@ -251,10 +251,10 @@ class Session:
             self.say(f"  {i}. {what}")
 
     def cmd_fan(self, arguments: list[str]) -> None:
-        from ..plot.fan_geometry import FanData
+        from ..plot.fan_geometry import FanSection
         from ..secondary.traversal import secondary_fan
 
-        self.fan = FanData.from_fan(secondary_fan(self.current))
+        self.fan = FanSection(secondary_fan(self.current))
         self.say(f"the fan has {len(self.fan.cones)} maximal cones, f-vector {' '.join(map(str, self.fan.f_vector))}")
         name = self.cone_name()
         self.say(f"the current cone is {name}" if name else "the current cone is not a maximal cone of the fan")
@@ -310,9 +310,10 @@ def run_interactive(args: argparse.Namespace) -> int:
     surface = read_surface(args.surface)
     fan = None
     if args.fan:
-        from ..plot.fan_geometry import FanData
+        from ..io import read_fan
+        from ..plot.fan_geometry import FanSection
 
-        fan = FanData.read(args.fan)
+        fan = FanSection(read_fan(args.fan))
         if fan.ambient_dim != surface.num_punctures:
             raise InputError(f"the fan file is for {fan.ambient_dim} punctures, the surface has {surface.num_punctures}")
     if sys.stdin.isatty():

@@ -7,7 +7,8 @@ import shlex
 import sys
 
 from ..planar.fan import secondary_fan
-from ..planar.formats import FAN_FORMATS, read_points, write_fan
+from ..io import write_fan
+from ..planar.formats import read_points
 from ..planar.secondary_polytope import check_normal_fan
 from .fan_command import Progress
 
@@ -22,7 +23,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     planar.add_argument("points", help='POINTS file: one point "x y" per line (# comments), or JSON {"points": [["0","0"], ...]}')
     planar.add_argument("-o", "--output", help="write the fan to this file")
-    planar.add_argument("--format", choices=FAN_FORMATS, default="hyperfan", help="format of the fan file (default: hyperfan)")
+    planar.add_argument("--format", choices=("hyperfan", "polymake", "gfan"), default="hyperfan", help="format of the fan file (default: hyperfan)")
     planar.add_argument(
         "--check", action="store_true", help="also check exactly that the fan is the normal fan of the secondary polytope"
     )

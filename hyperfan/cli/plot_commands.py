@@ -62,10 +62,11 @@ def _suffix(path: str, allowed: tuple[str, ...]) -> str:
 
 
 def run_plot(args: argparse.Namespace) -> int:
-    from ..plot.fan_geometry import FanData
+    from ..io import read_fan
+    from ..plot.fan_geometry import FanSection
 
     suffix = _suffix(args.output, STATIC_SUFFIXES + (".html",))
-    data = FanData.read(args.fan)
+    data = FanSection(read_fan(args.fan))
     face: int | str = args.face
     if face != "all":
         try:

@@ -7,7 +7,7 @@ import json
 from pathlib import Path
 
 from ..errors import FormatError
-from ..polyhedra.fan_formats import FanFile, read_fan
+from ..io import atomic_write, read_fan
 from ..polyhedra.polytopal import check_certificate, polytopality
 from ..polyhedra.verify import verify
 
@@ -21,7 +21,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "Exit 0 valid, 1 not a fan or wrong support (the report names every violation with a witness point), "
         "2 unreadable input.",
     )
-    check.add_argument("fan", help="fan file: hyperfan JSON, streamed hyperfan .jsonl, polymake JSON (PolyhedralFan) or gfan text")
+    check.add_argument("fan", help="fan file: hyperfan JSON, streamed .jsonl or --orbits file, polymake JSON (PolyhedralFan) or gfan text")
     check.add_argument("--support", choices=["complete", "orthant", "none"], help="the support to check against ('none': only the fan axioms)")
     check.add_argument("--json", action="store_true", help="print the report as JSON")
     check.set_defaults(func=run_verify)
@@ -33,23 +33,16 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "any fan with convex support). Exit 0 polytopal, 1 not polytopal or non-convex support, 2 unreadable input. "
         "The certificate format is documented in docs/polyhedra.md.",
     )
-    poly.add_argument("fan", help="fan file: hyperfan JSON, streamed hyperfan .jsonl, polymake JSON (PolyhedralFan) or gfan text")
+    poly.add_argument("fan", help="fan file: hyperfan JSON, streamed .jsonl or --orbits file, polymake JSON (PolyhedralFan) or gfan text")
     poly.add_argument("--certificate", metavar="FILE", help="write the certificate (heights and polyhedron, or a Farkas certificate) to FILE")
     poly.add_argument("--check", metavar="CERTIFICATE", help="instead of deciding, check an existing certificate against FAN (exit 2 if it proves nothing)")
     poly.set_defaults(func=run_polytopal)
 
 
-def read_any_fan(path: str) -> FanFile:
-    """A fan file of any format :func:`read_fan` reads, or a streamed ``.jsonl`` fan."""
-    from ..secondary.fan_stream import is_stream_file, plain_fan_from_stream
-
-    return plain_fan_from_stream(path) if is_stream_file(path) else read_fan(path)
-
-
 def run_verify(args: argparse.Namespace) -> int:
-    fan_file = read_any_fan(args.fan)
-    support = fan_file.support if args.support is None else args.support
-    report = verify(fan_file.fan, support=None if support == "none" else support)
+    fan = read_fan(args.fan)
+    support = fan.support if args.support is None else args.support
+    report = verify(fan, support=None if support == "none" else support)
     if args.json:
         print(json.dumps(report.to_data(), indent=1))
     else:
@@ -58,7 +51,7 @@ def run_verify(args: argparse.Namespace) -> int:
 
 
 def run_polytopal(args: argparse.Namespace) -> int:
-    fan = read_any_fan(args.fan).fan
+    fan = read_fan(args.fan)
     if args.check:
         try:
             data = json.loads(Path(args.check).read_text())
@@ -78,6 +71,6 @@ def run_polytopal(args: argparse.Namespace) -> int:
         print(f"{result.reason}:")
         print(result.report)
     if args.certificate:
-        Path(args.certificate).write_text(json.dumps(result.certificate_data(), separators=(",", ":")) + "\n")
+        atomic_write(args.certificate, json.dumps(result.certificate_data(), separators=(",", ":")) + "\n")
         print(f"certificate written: {args.certificate}")
     return 0 if result.polytopal else 1

@@ -13,7 +13,7 @@ projections orthogonal to the lineality space) are in ``docs/planar.md``.
 """
 
 from .fan import PlanarFan, secondary_fan
-from .formats import read_points, write_fan
+from .formats import read_points
 from .lower_hull import PerturbedHeights, lower_hull_triangulation, regular_subdivision, regular_triangulation
 from .points import PointConfiguration
 from .secondary_polytope import SecondaryPolytope, check_normal_fan
@@ -31,5 +31,4 @@ __all__ = [
     "regular_subdivision",
     "regular_triangulation",
     "secondary_fan",
-    "write_fan",
 ]

@@ -27,9 +27,9 @@ and gfan do); rays are sorted lexicographically, maximal cones by their ray indi
 
 >>> from hyperfan.planar.points import PointConfiguration
 >>> fan = secondary_fan(PointConfiguration([(0, 0), (1, 0), (0, 1), (1, 1)]))
->>> fan.rays, [c.ray_indices for c in fan.maximal_cones]
-([(-1, 1, 1, -1), (1, -1, -1, 1)], [(0,), (1,)])
->>> [c.triangulation.triangles for c in fan.maximal_cones]  # lifting 1 and 2 up: diagonal 0-3
+>>> fan.rays, [c.ray_indices for c in fan.fan_cones]
+(((-1, 1, 1, -1), (1, -1, -1, 1)), [(0,), (1,)])
+>>> [c.triangulation.triangles for c in fan.fan_cones]  # lifting 1 and 2 up: diagonal 0-3
 [((0, 1, 3), (0, 2, 3)), ((0, 1, 2), (1, 2, 3))]
 """
 
@@ -38,53 +38,27 @@ from __future__ import annotations
 import math
 import time
 from collections import deque
-from dataclasses import dataclass, field
-from typing import Any, Callable
+from dataclasses import dataclass
+from typing import Any, Callable, Optional, Sequence
 
 from ..cached import cached_property
-from ..errors import InternalError
+from ..errors import InputError, InternalError
 from ..gc_pause import paused_garbage_collector
-from ..numbers.linalg import project_orthogonally, rank
+from ..numbers import primitive_integer_vector
+from ..numbers.linalg import project_orthogonally, rank, solve, to_fmpq
 from ..polyhedra import cdd_adapter
 from ..polyhedra.cone import Cone
-from ..polyhedra.face_lattice import fan_faces
+from ..polyhedra.fan import Fan, FanCone, FanFacet
+from ..polyhedra.fan_builder import FanBuilder
 from .double_description import pointed_cone_rays
 from .lower_hull import PerturbedHeights, lower_hull_triangulation
 from .points import PointConfiguration
 from .triangulation import Triangulation, sparse_to_dense
 
-__all__ = ["PlanarFacet", "PlanarCone", "PlanarFan", "secondary_fan", "quotient_cone"]
+__all__ = ["PlanarFan", "secondary_fan", "quotient_cone"]
 
 IntVector = tuple[int, ...]
 ProgressCallback = Callable[[int, int], None]
-
-
-@dataclass(frozen=True)
-class PlanarFacet:
-    """A facet of a maximal cone: its rays (global indices), its inner normal (the wall's
-    primitive lifting form, in ``R^n``; it vanishes on the lineality space), the points of
-    that circuit, and the maximal cone across it."""
-
-    rays: frozenset[int]
-    normal: IntVector
-    circuit: tuple[int, ...]
-    neighbour: int
-
-
-@dataclass
-class PlanarCone:
-    """A maximal cone of the secondary fan and its regular triangulation."""
-
-    triangulation: Triangulation
-    ray_indices: tuple[int, ...]
-    facets: list[PlanarFacet] = field(default_factory=list)
-
-    @property
-    def is_fine(self) -> bool:
-        return self.triangulation.is_fine
-
-    def gkz_vector(self) -> tuple[Any, ...]:
-        return self.triangulation.gkz_vector()
 
 
 @dataclass
@@ -165,58 +139,77 @@ def _lift(config: PointConfiguration, u: IntVector) -> IntVector:
     return tuple(h)
 
 
-class PlanarFan:
-    """The secondary fan of a planar point configuration (see :func:`secondary_fan`)."""
+def quotient_ray(config: PointConfiguration, ray: Sequence[Any]) -> IntVector:
+    """The quotient coordinates of heights ``ray`` (see the module docstring), primitive: the
+    heights minus the affine function agreeing with them at the affine basis, at the free
+    points."""
+    basis = config.affine_basis
+    rows = [[to_fmpq(1), *(to_fmpq(x) for x in config.coordinates[i])] for i in basis]
+    coefficients = solve(rows, [ray[i] for i in basis])
+    if coefficients is None:
+        raise InternalError("the affine basis of a point configuration is not affinely independent")
+    a, b, c = coefficients
+    free = [to_fmpq(ray[j]) - (a + b * to_fmpq(config.coordinates[j][0]) + c * to_fmpq(config.coordinates[j][1])) for j in config.free_indices]
+    return primitive_integer_vector(free)
 
-    def __init__(self, config: PointConfiguration, rays: list[IntVector], quotient_rays: list[IntVector], cones: list[PlanarCone], seconds: float):
+
+class PlanarFan(Fan):
+    """The secondary fan of a planar point configuration (see :func:`secondary_fan`): a
+    complete :class:`~hyperfan.polyhedra.fan.Fan` in ``R^n`` with the lineality space of
+    affine heights, whose :attr:`fan_cones` carry each maximal cone's regular triangulation
+    and each facet's circuit.  ``quotient_rays`` are the rays in quotient coordinates (see the
+    module docstring), in the order of ``rays``."""
+
+    support = "complete"
+
+    def __init__(self, config: PointConfiguration, rays: Sequence[IntVector], quotient_rays: Sequence[IntVector], cones: Sequence[FanCone], seconds: float = 0.0):
+        self._init_known(rays, cones, config.lineality, config.num_points)
         self.config = config
-        self.rays = rays
-        self.quotient_rays = quotient_rays
-        self.maximal_cones = cones
+        self.quotient_rays = list(quotient_rays)
         self.seconds = seconds
 
     @property
-    def ambient_dim(self) -> int:
-        return self.config.num_points
+    def dim(self) -> int:  # type: ignore[override]
+        return self.ambient_dim
 
-    @property
-    def lineality(self) -> tuple[IntVector, ...]:
-        return self.config.lineality
+    def _cones_for_faces(self):
+        n = self.ambient_dim
+        return ((c.ray_indices, n, [f.rays for f in c.facets]) for c in self.fan_cones)
+
+    @cached_property
+    def faces(self) -> dict[frozenset[int], int]:  # type: ignore[override]
+        with paused_garbage_collector():
+            return Fan.faces.func(self)  # type: ignore[attr-defined]
+
+    @cached_property
+    def f_vector(self) -> tuple[int, ...]:  # type: ignore[override]
+        with paused_garbage_collector():
+            return Fan.f_vector.func(self)  # type: ignore[attr-defined]
+
+    def __repr__(self) -> str:
+        return f"<PlanarFan of {self.config!r}: {len(self.fan_cones)} maximal cones, {len(self.rays)} rays, f-vector {self.f_vector}>"
 
     @property
     def num_regular(self) -> int:
         """Number of regular triangulations (= maximal cones)."""
-        return len(self.maximal_cones)
+        return len(self.fan_cones)
 
     @property
     def num_fine_regular(self) -> int:
-        return sum(1 for c in self.maximal_cones if c.is_fine)
+        return sum(1 for c in self.fan_cones if c.triangulation.is_fine)
 
-    def cone(self, index: int) -> Cone:
-        """Maximal cone ``index`` as an exact :class:`Cone` in ``R^n`` (with the lineality)."""
-        c = self.maximal_cones[index]
-        return Cone.from_rays([self.rays[i] for i in c.ray_indices], self.lineality, ambient_dim=self.ambient_dim)
-
-    def cone_sets(self) -> set[frozenset[IntVector]]:
-        """The maximal cones as sets of their ray representatives (for comparing fans)."""
-        return {frozenset(self.rays[i] for i in c.ray_indices) for c in self.maximal_cones}
-
-    @cached_property
-    def faces(self) -> dict[frozenset[int], int]:
-        """Every cone of the fan other than the lineality space, as a set of ray indices,
-        with its dimension modulo the lineality space (each face once: :func:`fan_faces`)."""
-        dim = self.ambient_dim - 3
-        with paused_garbage_collector():
-            return fan_faces(((c.ray_indices, dim, [f.rays for f in c.facets]) for c in self.maximal_cones), 0, lowest=1)[0]
+    def cone_containing(self, point: Sequence[Any]) -> Optional[int]:
+        """The maximal cone of the regular triangulation of the heights ``point`` perturbed
+        lexicographically (``point + t e_0 + t^2 e_1 + ...``): one exact lower hull
+        (:func:`~.lower_hull.lower_hull_triangulation`) and a look-up by triangles, no scan."""
+        if len(point) != self.ambient_dim:
+            raise InputError(f"heights of this configuration are {self.ambient_dim} numbers, not {len(point)}")
+        t = lower_hull_triangulation(self.config, PerturbedHeights(tuple(point)))
+        return self._index_of_triangulation.get(t.triangles)
 
     @cached_property
-    def f_vector(self) -> tuple[int, ...]:
-        """Numbers of cones of dimension 1, 2, ..., n - 3 modulo the lineality space (rays
-        first, maximal cones last), as polymake counts them."""
-        counts = [0] * (self.ambient_dim - 3)
-        for dim in self.faces.values():
-            counts[dim - 1] += 1
-        return tuple(counts)
+    def _index_of_triangulation(self) -> dict[tuple, int]:
+        return {c.triangulation.triangles: k for k, c in enumerate(self.fan_cones)}
 
     def summary(self) -> dict[str, object]:
         return {
@@ -224,7 +217,7 @@ class PlanarFan:
             "regular triangulations": self.num_regular,
             "fine regular triangulations": self.num_fine_regular,
             "rays (modulo lineality)": len(self.rays),
-            "maximal cones": len(self.maximal_cones),
+            "maximal cones": len(self.fan_cones),
             "f-vector (modulo lineality)": " ".join(map(str, self.f_vector)),
             "time": f"{self.seconds:.2f} s",
         }
@@ -245,32 +238,18 @@ def secondary_fan(config: PointConfiguration, progress: ProgressCallback | None 
 
 def _secondary_fan(config: PointConfiguration, progress: ProgressCallback | None, method: str) -> PlanarFan:
     started = time.perf_counter()
-    ray_index: dict[IntVector, int] = {}
+    builder = FanBuilder()
     found: list[Triangulation] = []
-    index_of: dict[tuple, int] = {}
-    ray_lists: list[tuple[int, ...]] = []
-    cone_facets: list[list[tuple[frozenset[int], IntVector, Any]]] = []
+    known: dict[tuple, int] = {}
     quotient: list[QuotientCone] = []
-    owners: dict[frozenset[int], list[int]] = {}
     queue: deque[int] = deque()
 
     def discover(t: Triangulation) -> int:
-        index = len(found)
+        known[t.triangles] = len(found)
         found.append(t)
-        index_of[t.triangles] = index
         qc = quotient_cone(config, t, method)
         quotient.append(qc)
-        rays = tuple(ray_index.setdefault(r, len(ray_index)) for r in qc.rays)
-        ray_lists.append(rays)
-        facets = []
-        for tight, normal, wall in qc.facets:
-            key = frozenset(rays[k] for k in tight)
-            having = owners.setdefault(key, [])
-            having.append(index)
-            if len(having) > 2:
-                raise InternalError("three maximal cones share a facet: the cones found do not form a fan")
-            facets.append((key, normal, wall))
-        cone_facets.append(facets)
+        index = builder.add(qc.rays, [tight for tight, _, _ in qc.facets])
         queue.append(index)
         return index
 
@@ -278,65 +257,57 @@ def _secondary_fan(config: PointConfiguration, progress: ProgressCallback | None
     while queue:
         current = queue.popleft()
         qc = quotient[current]
-        for (key, normal, _wall), (tight, _, _) in zip(cone_facets[current], qc.facets):
-            if len(owners[key]) == 2:
+        for i, (tight, normal, _wall) in enumerate(qc.facets):
+            if builder.neighbour(current, i) is not None:
                 continue
             point = tuple(sum(col) for col in zip(*(qc.rays[k] for k in tight)))
             heights = PerturbedHeights(_lift(config, point), _lift(config, tuple(-x for x in normal)))
             crossed = lower_hull_triangulation(config, heights)
-            if crossed.triangles in index_of:
+            if crossed.triangles in known:
                 raise InternalError("crossing a facet reached a known cone that does not have that facet")
             discover(crossed)
-            if len(owners[key]) != 2:
+            if builder.neighbour(current, i) is None:
                 raise InternalError("the cone across a facet does not have that facet")
         if progress is not None:
             progress(len(found) - len(queue), len(found))
-    _check_walls(owners, cone_facets, ray_lists, ray_index)
-    return _canonical_fan(config, found, ray_lists, cone_facets, owners, ray_index, time.perf_counter() - started)
+    builder.check_closed()
+    _check_opposite_sides(builder, quotient)
+    return _canonical_fan(config, builder, found, quotient, time.perf_counter() - started)
 
 
-def _check_walls(owners, cone_facets, ray_lists, ray_index) -> None:
-    """Every facet lies in exactly two maximal cones, and the rays of the other cone that
-    are not on the facet are strictly on the far side of it."""
-    rays_by_id = sorted(ray_index, key=ray_index.__getitem__)
-    for index, facets in enumerate(cone_facets):
-        for key, normal, _ in facets:
-            having = owners[key]
-            if len(having) != 2:
-                raise InternalError("a facet of the secondary fan lies in only one maximal cone")
-            other = having[0] if having[1] == index else having[1]
-            off = [r for r in ray_lists[other] if r not in key]
+def _check_opposite_sides(builder: FanBuilder, quotient: list[QuotientCone]) -> None:
+    """The rays of the other cone at a facet that are not on the facet are strictly on its
+    far side."""
+    rays_by_id = [None] * len(builder.ray_index)
+    for r, i in builder.ray_index.items():
+        rays_by_id[i] = r
+    for index, qc in enumerate(quotient):
+        for i, (_tight, normal, _wall) in enumerate(qc.facets):
+            key = builder.facet_keys[index][i]
+            other = builder.neighbour(index, i)
+            off = [r for r in builder.ray_lists[other] if r not in key]
             if not off or any(sum(a * b for a, b in zip(normal, rays_by_id[r])) >= 0 for r in off):
                 raise InternalError("two maximal cones sharing a facet are not on opposite sides of it")
 
 
-def _canonical_fan(config, found, ray_lists, cone_facets, owners, ray_index, seconds) -> PlanarFan:
-    quotient_rays = sorted(ray_index, key=ray_index.__getitem__)
-    representatives = project_orthogonally([_lift(config, r) for r in quotient_rays], config.lineality)
-    order = sorted(range(len(quotient_rays)), key=lambda i: representatives[i])
-    new_of_old = {old: new for new, old in enumerate(order)}
-    cone_keys = [tuple(sorted(new_of_old[i] for i in rl)) for rl in ray_lists]
-    cone_order = sorted(range(len(found)), key=lambda i: (cone_keys[i], found[i].triangles))
-    new_cone = {old: new for new, old in enumerate(cone_order)}
+def _canonical_fan(config, builder: FanBuilder, found, quotient, seconds) -> PlanarFan:
+    """Rays as projections orthogonal to the lineality space, sorted; cones sorted by their
+    ray indices; each facet with its wall's form (in ``R^n``) and circuit."""
+    lineality = config.lineality
+
+    def representative(r: IntVector) -> IntVector:
+        return project_orthogonally([_lift(config, r)], lineality)[0]
+
+    numbering = builder.numbering(representative)
+    n = config.num_points
     cones = []
-    for old in cone_order:
-        facets = []
-        for key, _normal, wall in cone_facets[old]:
-            a, b = owners[key]
-            facets.append(
-                PlanarFacet(
-                    frozenset(new_of_old[i] for i in key),
-                    sparse_to_dense(wall.form, config.num_points),
-                    wall.circuit,
-                    new_cone[b if a == old else a],
-                )
-            )
+    for old in numbering.cone_order:
+        facets = [
+            FanFacet(numbering.facet(old, i), sparse_to_dense(wall.form, n), numbering.neighbour(old, i), circuit=wall.circuit)
+            for i, (_tight, _normal, wall) in enumerate(quotient[old].facets)
+        ]
+        ray_ids = numbering.cone_rays(old)
+        cone = Cone([numbering.keys[i] for i in ray_ids], lineality, [f.normal for f in facets], n)
         facets.sort(key=lambda f: sorted(f.rays))
-        cones.append(PlanarCone(found[old], cone_keys[old], facets))
-    return PlanarFan(
-        config,
-        [representatives[i] for i in order],
-        [quotient_rays[i] for i in order],
-        cones,
-        seconds,
-    )
+        cones.append(FanCone(cone, ray_ids, facets, found[old]))
+    return PlanarFan(config, numbering.keys, numbering.rays, cones, seconds)

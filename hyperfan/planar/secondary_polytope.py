@@ -47,11 +47,11 @@ IntVector = tuple[int, ...]
 
 
 class SecondaryPolytope:
-    """The secondary polytope: ``vertices[i]`` is the GKZ vector of ``fan.maximal_cones[i]``."""
+    """The secondary polytope: ``vertices[i]`` is the GKZ vector of ``fan.fan_cones[i]``'s triangulation."""
 
     def __init__(self, fan: PlanarFan):
         self.fan = fan
-        self.vertices: list[tuple[Any, ...]] = [c.gkz_vector() for c in fan.maximal_cones]
+        self.vertices: list[tuple[Any, ...]] = [c.triangulation.gkz_vector() for c in fan.fan_cones]
 
     @property
     def ambient_dim(self) -> int:
@@ -59,7 +59,7 @@ class SecondaryPolytope:
 
     @property
     def dim(self) -> int:
-        scaled = [c.triangulation.scaled_gkz_vector() for c in self.fan.maximal_cones]
+        scaled = [c.triangulation.scaled_gkz_vector() for c in self.fan.fan_cones]
         return rank([tuple(a - b for a, b in zip(v, scaled[0])) for v in scaled[1:]])
 
     def edges(self) -> list[tuple[int, int]]:
@@ -68,7 +68,7 @@ class SecondaryPolytope:
 
     def normal_cone(self, index: int) -> Cone:
         """The inner normal cone at vertex ``index``, as an exact cone in ``R^n``."""
-        scaled = [c.triangulation.scaled_gkz_vector() for c in self.fan.maximal_cones]
+        scaled = [c.triangulation.scaled_gkz_vector() for c in self.fan.fan_cones]
         rows = [tuple(a - b for a, b in zip(v, scaled[index])) for j, v in enumerate(scaled) if j != index]
         return Cone.from_inequalities(rows, ambient_dim=self.ambient_dim)
 
@@ -98,7 +98,7 @@ def check_normal_fan(fan: PlanarFan) -> NormalFanCheck:
     started = time.perf_counter()
     config = fan.config
     free = config.free_indices
-    gkz = [c.triangulation.scaled_gkz_vector() for c in fan.maximal_cones]
+    gkz = [c.triangulation.scaled_gkz_vector() for c in fan.fan_cones]
     if len(set(gkz)) != len(gkz):
         raise InternalError("two regular triangulations have the same GKZ vector")
     vectors = [tuple(g[k] for k in free) for g in gkz]
@@ -113,7 +113,7 @@ def check_normal_fan(fan: PlanarFan) -> NormalFanCheck:
         return minima[ray]
 
     mismatches = []
-    for i, cone in enumerate(fan.maximal_cones):
+    for i, cone in enumerate(fan.fan_cones):
         expected = {fan.quotient_rays[k] for k in cone.ray_indices}
         if not free:
             if len(fan.maximal_cones) != 1:

@@ -41,3 +41,15 @@ def pyplot() -> ModuleType:
     if "matplotlib.pyplot" not in sys.modules and "MPLBACKEND" not in __import__("os").environ:
         matplotlib.use("Agg")
     return require("matplotlib.pyplot")
+
+
+def save_figure(figure: object, path: object, dpi: int = 200) -> None:
+    """Write a matplotlib figure to ``path`` (png, svg or pdf, by the suffix) through the one
+    atomic writer (:mod:`hyperfan.io.atomic`)."""
+    from pathlib import Path
+
+    from ..io.atomic import atomic_writer
+
+    suffix = Path(str(path)).suffix.lstrip(".").lower() or "png"
+    with atomic_writer(path, binary=True) as handle:
+        figure.savefig(handle, format=suffix, dpi=dpi, bbox_inches="tight")  # type: ignore[attr-defined]

@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from .extras import require
-from .fan_geometry import TETRAHEDRON, FanData, greedy_colouring, to_page
+from .fan_geometry import TETRAHEDRON, FanSection, greedy_colouring, to_page
 from .fan_pictures import PALETTE, SEVERAL_FLIPS_COLOUR
 
 __all__ = ["fan_3d_figure", "write_fan_html"]
@@ -25,7 +25,7 @@ def fan_3d_figure(fan: Any, shrink: float = 0.8, title: str | None = None) -> An
     """The plotly figure of the section of a fan in R^4 (traces: one mesh and one wireframe
     per maximal cone, the faces needing several flips, the simplex's edges and corners)."""
     go = require("plotly.graph_objects")
-    data = FanData.coerce(fan)
+    data = FanSection.coerce(fan)
     if data.ambient_dim != 4:
         raise ValueError(f"the 3D view is for fans with four punctures; this one has {data.ambient_dim}")
     points = [to_page(p, TETRAHEDRON) for p in data.section_points()]
@@ -114,5 +114,7 @@ def fan_3d_figure(fan: Any, shrink: float = 0.8, title: str | None = None) -> An
 def write_fan_html(fan: Any, path: str | Path, shrink: float = 0.8, title: str | None = None) -> Any:
     """Write the 3D view as one HTML file with plotly.js inside it (no network needed to view)."""
     figure = fan_3d_figure(fan, shrink=shrink, title=title)
-    figure.write_html(str(path), include_plotlyjs=True, full_html=True, include_mathjax=False)
+    from ..io.atomic import atomic_write
+
+    atomic_write(path, figure.to_html(include_plotlyjs=True, full_html=True, include_mathjax=False))
     return figure

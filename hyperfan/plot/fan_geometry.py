@@ -9,7 +9,7 @@ points, a polygon for three punctures, a polytope for four.  Everything here is 
 
 >>> from hyperfan.surface.library import thrice_punctured_sphere
 >>> from hyperfan.secondary.traversal import secondary_fan
->>> data = FanData.from_fan(secondary_fan(thrice_punctured_sphere()))
+>>> data = FanSection(secondary_fan(thrice_punctured_sphere()))
 >>> section = data.section_polygons()
 >>> len(section), sum(p.area for p in section)
 (4, Fraction(1, 1))
@@ -33,7 +33,7 @@ from typing import Any, Sequence
 from ..errors import FormatError
 
 __all__ = [
-    "FanData",
+    "FanSection",
     "SectionPolygon",
     "SectionPolytope",
     "cone_letters",
@@ -137,76 +137,49 @@ class SectionPolytope:
     volume: Fraction  # as a fraction of the simplex's volume, exact
 
 
-@dataclass(frozen=True)
-class ConeRecord:
-    rays: tuple[int, ...]
-    facets: tuple[dict, ...]
-    triangulation: dict | None
-    removed_edges: tuple[int, ...]
+class FanSection:
+    """What the pictures of a fan draw: its section by the simplex, exactly, and its facets'
+    flip counts (the fan is any :class:`~hyperfan.polyhedra.fan.Fan` in the orthant; a
+    surface fan's facets know their flips, a plain fan's count none)."""
 
+    def __init__(self, fan: Any):
+        from ..polyhedra.fan import Fan
 
-class FanData:
-    """A fan file (``hyperfan-fan/1``) as the pictures read it."""
-
-    def __init__(self, data: dict[str, Any]):
-        if data.get("format") != "hyperfan-fan/1":
-            raise FormatError('not a hyperfan fan file (expected "format": "hyperfan-fan/1")')
-        try:
-            self.ambient_dim: int = int(data["ambient_dim"])
-            self.rays: list[tuple[int, ...]] = [tuple(int(x) for x in r) for r in data["rays"]]
-            cones = data.get("cones")
-            if cones is None:
-                cones = [{"rays": rays, "facets": [], "triangulation": None} for rays in data["maximal_cones"]]
-            self.cones = [
-                ConeRecord(
-                    tuple(int(i) for i in c["rays"]),
-                    tuple(c.get("facets", ())),
-                    c.get("triangulation"),
-                    tuple(c.get("removed_edges", ())),
-                )
-                for c in cones
-            ]
-        except (KeyError, TypeError, ValueError) as error:
-            raise FormatError(f"fan file is missing or has a malformed key: {error}") from None
-        self.f_vector: tuple[int, ...] = tuple(data.get("f_vector", ()))
-        self.surface: dict | None = data.get("surface")
+        if not isinstance(fan, Fan):
+            raise TypeError(f"the pictures draw a Fan (hyperfan.read_fan reads one from a file), not {type(fan).__name__}")
+        self.fan = fan
+        self.ambient_dim: int = fan.ambient_dim
+        self.rays: tuple[tuple[int, ...], ...] = fan.rays
+        self.cones = fan.fan_cones
+        self.surface = getattr(fan, "surface", None)
         self.labels = cone_letters(len(self.cones))
 
-    @classmethod
-    def read(cls, path: str | Path) -> "FanData":
-        from ..secondary.fan_file import read_fan_data
-
-        return cls(read_fan_data(path))
+    @property
+    def f_vector(self) -> tuple[int, ...]:
+        return self.fan.f_vector
 
     @classmethod
-    def from_fan(cls, fan: Any) -> "FanData":
-        """From a :class:`~hyperfan.secondary.traversal.SurfaceFan`."""
-        from ..secondary.fan_file import fan_to_data
-
-        return cls(fan_to_data(fan))
-
-    @classmethod
-    def coerce(cls, fan: Any) -> "FanData":
-        """From a FanData, a SurfaceFan, a parsed fan file or a path to one."""
-        if isinstance(fan, FanData):
+    def coerce(cls, fan: Any) -> "FanSection":
+        """From a FanSection, a :class:`~hyperfan.polyhedra.fan.Fan` or a path to a fan file."""
+        if isinstance(fan, FanSection):
             return fan
-        if isinstance(fan, dict):
-            return cls(fan)
         if isinstance(fan, (str, Path)):
-            return cls.read(fan)
-        return cls.from_fan(fan)
+            from ..io import read_fan
+
+            fan = read_fan(fan)
+        return cls(fan)
 
     # -- facets -----------------------------------------------------------------------------
 
-    def interior_facets(self) -> dict[frozenset[int], list[tuple[int, dict]]]:
+    def interior_facets(self) -> dict[frozenset[int], list[tuple[int, Any]]]:
         """Each interior facet (as its set of rays) with the (cone index, facet record) pairs having it."""
         if "_interior" in self.__dict__:
             return self.__dict__["_interior"]
-        result: dict[frozenset[int], list[tuple[int, dict]]] = {}
+        result: dict[frozenset[int], list[tuple[int, Any]]] = {}
         for index, cone in enumerate(self.cones):
             for facet in cone.facets:
-                if facet.get("neighbour") is not None:
-                    result.setdefault(frozenset(facet["rays"]), []).append((index, facet))
+                if facet.neighbour is not None:
+                    result.setdefault(facet.rays, []).append((index, facet))
         self.__dict__["_interior"] = result
         return result
 
@@ -214,7 +187,7 @@ class FanData:
         """For each interior facet, the number of edges weakly Delaunay on it as seen from each
         of its cones (sorted by cone index)."""
         return {
-            rays: tuple(len(f["weakly_delaunay"]) for _, f in sorted(sides, key=lambda s: s[0]))
+            rays: tuple(len(f.weakly_delaunay) for _, f in sorted(sides, key=lambda s: s[0]))
             for rays, sides in self.interior_facets().items()
         }
 
@@ -225,14 +198,16 @@ class FanData:
         for rays, sides in self.interior_facets().items():
             cones = sorted({c for c, _ in sides})
             if len(cones) == 2:
-                edges.append((cones[0], cones[1], max(len(f["weakly_delaunay"]) for _, f in sides)))
+                edges.append((cones[0], cones[1], max(len(f.weakly_delaunay) for _, f in sides)))
         return sorted(edges)
 
     def triangulation_text(self, cone: int) -> str:
         tri = self.cones[cone].triangulation
-        if not tri:
+        if tri is None or not hasattr(tri, "num_punctures"):
             return "?"
-        text = tri.get("triangulation", "?")
+        from ..surface.formats import to_data
+
+        text = to_data(tri)["triangulation"]
         removed = self.cones[cone].removed_edges
         if removed:
             text += "  (weakly Delaunay on the whole cone: " + " ".join(map(str, removed)) + ")"
@@ -287,10 +262,10 @@ class FanData:
         for index, cone in enumerate(self.cones):
             faces = []
             for facet in cone.facets:
-                faces.append(_order_face(tuple(facet["rays"]), points))
+                faces.append(_order_face(tuple(sorted(facet.rays)), points))
             if not faces:
                 raise FormatError(f"cone {index} has no facets in the fan file; cannot draw its polytope")
-            centre = tuple(sum(points[i][k] for i in cone.rays) / len(cone.rays) for k in range(4))
+            centre = tuple(sum(points[i][k] for i in cone.ray_indices) / len(cone.ray_indices) for k in range(4))
             volume = Fraction(0)
             for face in faces:
                 a = points[face[0]]
@@ -299,29 +274,30 @@ class FanData:
                     # as a fraction of the simplex's volume (which is 1/6 there)
                     vectors = [[x[k] - centre[k] for k in (1, 2, 3)] for x in (a, b, c)]
                     volume += abs(_det3(*vectors))
-            result.append(SectionPolytope(index, self.labels[index], cone.rays, tuple(faces), volume))
+            result.append(SectionPolytope(index, self.labels[index], tuple(sorted(cone.ray_indices)), tuple(faces), volume))
         self.__dict__["_polytopes"] = result
         return result
 
 
-def _polygon_order(cone: ConeRecord, points: list[tuple[Fraction, ...]]) -> list[int]:
+def _polygon_order(cone: Any, points: list[tuple[Fraction, ...]]) -> list[int]:
     """The rays of a 2-dimensional section polygon in cyclic order, from the facets (pairs
-    of rays) when the file has them, else by angle."""
-    pairs = [tuple(f["rays"]) for f in cone.facets if len(f["rays"]) == 2]
-    if len(pairs) == len(cone.rays) >= 3:
+    of rays), else by angle."""
+    rays = sorted(cone.ray_indices)
+    pairs = [tuple(sorted(f.rays)) for f in cone.facets if len(f.rays) == 2]
+    if len(pairs) == len(rays) >= 3:
         neighbours: dict[int, list[int]] = {}
         for a, b in pairs:
             neighbours.setdefault(a, []).append(b)
             neighbours.setdefault(b, []).append(a)
         order = [pairs[0][0]]
         previous = None
-        while len(order) < len(cone.rays):
+        while len(order) < len(rays):
             here = order[-1]
             step = [x for x in neighbours[here] if x != previous][0]
             previous = here
             order.append(step)
         return order
-    return _angle_order(list(cone.rays), [to_page(points[i], TRIANGLE) for i in cone.rays])
+    return _angle_order(rays, [to_page(points[i], TRIANGLE) for i in rays])
 
 
 def _angle_order(ids: list[int], page: list[tuple[float, ...]]) -> list[int]:

@@ -38,8 +38,8 @@ from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
-from .extras import pyplot
-from .fan_geometry import TRIANGLE, FanData, face_projection, greedy_colouring, to_page
+from .extras import pyplot, save_figure
+from .fan_geometry import TRIANGLE, FanSection, face_projection, greedy_colouring, to_page
 
 __all__ = ["FanPicture", "plot_fan", "PALETTE", "SEVERAL_FLIPS_COLOUR"]
 
@@ -63,16 +63,26 @@ class FanPicture:
     insets: int = 0  # magnified insets of places with tiny cones
 
     def save(self, path: str | Path, dpi: int = 200) -> None:
-        self.figure.savefig(str(path), dpi=dpi, bbox_inches="tight")
+        """Write the picture (png, svg or pdf, by the suffix) atomically."""
+        save_figure(self.figure, path, dpi)
+
+    def _repr_png_(self) -> bytes:
+        """The picture in a notebook cell's output (Jupyter calls this)."""
+        import io
+
+        buffer = io.BytesIO()
+        self.figure.savefig(buffer, format="png", dpi=100, bbox_inches="tight")
+        return buffer.getvalue()
 
 
-def _title(data: FanData) -> str:
-    surface = data.surface or {}
+def _title(data: FanSection) -> str:
     text = f"{len(data.cones)} maximal cones"
     if data.f_vector:
         text += ", f-vector " + " ".join(map(str, data.f_vector))
-    if surface.get("lengths") is not None:
-        lengths = surface["lengths"]
+    if data.surface is not None:
+        from ..surface.formats import to_data
+
+        lengths = to_data(data.surface)["lengths"]
         shown = " ".join(lengths) if len(lengths) <= 12 else " ".join(lengths[:12]) + " ..."
         text += f"\nlengths {shown}"
     return text
@@ -98,7 +108,7 @@ def plot_fan(
     """
     if flips not in ("all", "several", "none"):
         raise ValueError(f"flips must be 'all', 'several' or 'none', not {flips!r}")
-    data = FanData.coerce(fan)
+    data = FanSection.coerce(fan)
     n = data.ambient_dim
     heading = _title(data) if title is None else title
     if n == 3:
@@ -127,7 +137,7 @@ def _mark(ax, x: float, y: float, text: str, several: bool, size: float = 7.0) -
     )
 
 
-def _section_triangle(data: FanData, flips: str, labels: bool, triangulations: bool, heading: str,
+def _section_triangle(data: FanSection, flips: str, labels: bool, triangulations: bool, heading: str,
                       zoom: bool = True) -> FanPicture:
     plt = pyplot()
     polygons = data.section_polygons()
@@ -159,7 +169,7 @@ def _section_triangle(data: FanData, flips: str, labels: bool, triangulations: b
     return picture
 
 
-def _draw_section(ax, data: FanData, colours: list[int], flips: str, labels: bool, picture: FanPicture | None,
+def _draw_section(ax, data: FanSection, colours: list[int], flips: str, labels: bool, picture: FanPicture | None,
                   magnification: float) -> None:
     """The polygons, their letters and the facet marks; ``picture`` records what was drawn
     (``None`` in a zoomed inset, which repeats a part)."""
@@ -195,7 +205,7 @@ def _draw_section(ax, data: FanData, colours: list[int], flips: str, labels: boo
             _marks_on_both_sides(ax, data, rays, (x0, y0), (x1, y1), picture, m)
 
 
-def _marks_on_both_sides(ax, data: FanData, rays, p0, p1, picture: FanPicture | None, magnification: float) -> None:
+def _marks_on_both_sides(ax, data: FanSection, rays, p0, p1, picture: FanPicture | None, magnification: float) -> None:
     """Two numbers, each on the side of the cone that needs it."""
     sides = data.interior_facets()[rays]
     polygons = {p.cone: p for p in data.section_polygons()}
@@ -206,7 +216,7 @@ def _marks_on_both_sides(ax, data: FanData, rays, p0, p1, picture: FanPicture | 
         nx, ny = -(p1[1] - p0[1]) / length, (p1[0] - p0[0]) / length
         if (cx - mx) * nx + (cy - my) * ny < 0:
             nx, ny = -nx, -ny
-        count = len(facet["weakly_delaunay"])
+        count = len(facet.weakly_delaunay)
         offset = min(0.028 / magnification, 0.25 * length)
         _mark(ax, mx + offset * nx, my + offset * ny, str(count), count > 1,
               size=max(3.5, min(6.0, 50 * magnification * length)))
@@ -214,7 +224,7 @@ def _marks_on_both_sides(ax, data: FanData, rays, p0, p1, picture: FanPicture | 
             picture.facet_marks.append(str(count))
 
 
-def _zoom_insets(ax, data: FanData, colours: list[int], flips: str, labels: bool, picture: FanPicture) -> None:
+def _zoom_insets(ax, data: FanSection, colours: list[int], flips: str, labels: bool, picture: FanPicture) -> None:
     """Magnified insets of the places where several cones are too small to read (at most
     three insets, in the empty corners of the page beside the triangle)."""
     small = [p for p in data.section_polygons() if p.area < Fraction(1, 150)]
@@ -251,7 +261,7 @@ def _zoom_insets(ax, data: FanData, colours: list[int], flips: str, labels: bool
 # -- four punctures: projections onto a face --------------------------------------------------
 
 
-def _projections(data: FanData, flips: str, labels: bool, face: int | str, heading: str) -> FanPicture:
+def _projections(data: FanSection, flips: str, labels: bool, face: int | str, heading: str) -> FanPicture:
     plt = pyplot()
     faces = list(range(4)) if face == "all" else [int(face)]
     if any(not 0 <= f < 4 for f in faces):
@@ -265,7 +275,7 @@ def _projections(data: FanData, flips: str, labels: bool, face: int | str, headi
     return picture
 
 
-def _projection(ax, data: FanData, vertex: int, flips: str, labels: bool, picture: FanPicture) -> None:
+def _projection(ax, data: FanSection, vertex: int, flips: str, labels: bool, picture: FanPicture) -> None:
     plt = pyplot()
     points = data.section_points()
     others = [i for i in range(4) if i != vertex]
@@ -351,7 +361,7 @@ def dual_graph_layout(count: int, edges: list[tuple[int, int, int]], iterations:
     return [tuple(map(float, p)) for p in pos]
 
 
-def _dual_graph(data: FanData, flips: str, labels: bool, triangulations: bool, heading: str) -> FanPicture:
+def _dual_graph(data: FanSection, flips: str, labels: bool, triangulations: bool, heading: str) -> FanPicture:
     plt = pyplot()
     edges = data.dual_graph()
     pos = dual_graph_layout(len(data.cones), edges)
@@ -366,7 +376,7 @@ def _dual_graph(data: FanData, flips: str, labels: bool, triangulations: bool, h
                     color=SEVERAL_FLIPS_COLOUR if several else "#444444", zorder=3)
             picture.facet_marks.append(str(count))
     picture.segments = len(edges)
-    boundary = [any(f.get("neighbour") is None for f in c.facets) for c in data.cones]
+    boundary = [any(f.neighbour is None for f in c.facets) for c in data.cones]
     colours = greedy_colouring(len(data.cones), edges)
     size = max(2.0, min(9.0, 200 / math.sqrt(len(data.cones) + 1) / 3))
     for index, (x, y) in enumerate(pos):
@@ -387,13 +397,13 @@ def _dual_graph(data: FanData, flips: str, labels: bool, triangulations: bool, h
 # -- one or two punctures --------------------------------------------------------------------
 
 
-def _segment(data: FanData, labels: bool, heading: str) -> FanPicture:
+def _segment(data: FanSection, labels: bool, heading: str) -> FanPicture:
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.4, 1.6))
     picture = FanPicture("segment", fig)
     points = data.section_points()
     for index, cone in enumerate(data.cones):
-        xs = sorted(float(points[i][-1]) for i in cone.rays)
+        xs = sorted(float(points[i][-1]) for i in cone.ray_indices)
         lo, hi = xs[0], xs[-1]
         ax.add_patch(plt.Rectangle((lo, -0.1), max(hi - lo, 0.004), 0.2, fc=PALETTE[index % len(PALETTE)], ec=EDGE_COLOUR, lw=0.7))
         picture.polygons.append((data.labels[index], [(lo, 0.0), (hi, 0.0)]))

@@ -24,7 +24,7 @@ from typing import Any, Iterable
 
 from ..numbers import format_rational
 from ..surface.triangulation import DecoratedTriangulation, half_edge_label
-from .extras import pyplot
+from .extras import pyplot, save_figure
 from .surface_layout import develop, geodesic_arc, hyperbolic_development, topological_positions
 
 __all__ = ["SurfacePicture", "draw_surface", "PUNCTURE_COLOURS"]
@@ -46,7 +46,7 @@ class SurfacePicture:
     horocycles: list[tuple[tuple[float, float], float, int]] = field(default_factory=list)  # centre, radius, puncture
 
     def save(self, path: str | Path, dpi: int = 200) -> None:
-        self.figure.savefig(str(path), dpi=dpi, bbox_inches="tight")
+        save_figure(self.figure, path, dpi)
 
 
 def _arrow(ax, start, end, colour: str, size: float = 0.04) -> None:

@@ -28,21 +28,62 @@ True
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Iterable, Sequence
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any, Iterable, NamedTuple, Optional, Sequence
 
 from ..cached import cached_property
 from ..errors import InputError
 from ..numbers import primitive_integer_vector
 from ..numbers.linalg import canonical_basis, project_orthogonally
 from .cone import Cone
-from .face_lattice import FaceLattice, build_face_lattice, fan_faces
+from .face_lattice import FaceLattice, build_face_lattice, fan_f_vector, fan_faces
 
 if TYPE_CHECKING:  # pragma: no cover
+    from .polytopal import Polytopality
     from .verify import Report
 
 IntVector = tuple[int, ...]
 
-__all__ = ["Fan"]
+__all__ = ["Fan", "FanCone", "FanFacet"]
+
+
+class FanFacet(NamedTuple):
+    """A facet of a maximal cone of a fan, the one facet type of every fan.
+
+    ``rays``: its rays (global indices); ``normal``: the cone's inner normal there (primitive
+    integer); ``neighbour``: the maximal cone across it, ``None`` in the support's boundary.
+    Secondary fans add what crossing it means: a surface fan's ``weakly_delaunay`` (the
+    thesis' flips, seen from this cone) and ``flip_sequence`` (the flips the perturbed flip
+    algorithm made to cross it from this cone, empty when crossed from the other side); a
+    planar fan's ``circuit`` (the points of the wall's circuit).  A named tuple: immutable,
+    and quick to make (a fan has one per facet of every maximal cone)."""
+
+    rays: frozenset[int]
+    normal: IntVector
+    neighbour: Optional[int]
+    weakly_delaunay: tuple[int, ...] = ()
+    flip_sequence: tuple[int, ...] = ()
+    circuit: tuple[int, ...] = ()
+
+    @property
+    def in_boundary(self) -> bool:
+        return self.neighbour is None
+
+
+@dataclass
+class FanCone:
+    """A maximal cone in its fan, the one such record of every fan: the exact :class:`Cone`,
+    the global indices of its rays (in the order of ``cone.rays``) and its facets with their
+    neighbours.  Secondary fans add the triangulation the cone belongs to (a surface fan's
+    :class:`~hyperfan.surface.triangulation.DecoratedTriangulation`, Delaunay on the cone,
+    with ``removed_edges`` weakly Delaunay on all of it; a planar fan's regular
+    :class:`~hyperfan.planar.triangulation.Triangulation`)."""
+
+    cone: Cone
+    ray_indices: tuple[int, ...]
+    facets: list[FanFacet] = field(default_factory=list)
+    triangulation: Any = None
+    removed_edges: tuple[int, ...] = ()
 
 
 class Fan:
@@ -98,6 +139,18 @@ class Fan:
         self.cone_rays: tuple[frozenset[int], ...] = tuple(cone_rays)
         self._ray_index = index
 
+    def _init_known(self, rays: Sequence[IntVector], fan_cones: Sequence[FanCone], lineality: Sequence[IntVector], ambient_dim: int) -> None:
+        """The constructor of fans whose cones are known exactly (the traversals' results):
+        ``rays`` primitive and orthogonal to ``lineality`` (a canonical basis), each cone's
+        ``ray_indices`` into them; nothing is recomputed."""
+        self.ambient_dim = ambient_dim
+        self.lineality = canonical_basis(lineality, ambient_dim) if lineality else ()
+        self.rays = tuple(rays)
+        self._ray_index = {r: i for i, r in enumerate(self.rays)}
+        self.fan_cones: tuple[FanCone, ...] = tuple(fan_cones)
+        self.maximal_cones = tuple(c.cone for c in self.fan_cones)
+        self.cone_rays = tuple(frozenset(c.ray_indices) for c in self.fan_cones)
+
     @classmethod
     def from_cones(cls, cones: Iterable[Cone]) -> "Fan":
         """The fan with these maximal cones (their rays are collected and sorted)."""
@@ -107,6 +160,22 @@ class Fan:
         rays = sorted({r for c in cones for r in c.rays})
         index = {r: i for i, r in enumerate(rays)}
         return cls(rays, [[index[r] for r in c.rays] for c in cones], cones[0].lineality, cones[0].ambient_dim)
+
+    @cached_property
+    def fan_cones(self) -> tuple[FanCone, ...]:
+        """The maximal cones with their place in the fan (:class:`FanCone`): ray indices, and
+        facets with the cone across each (``None`` when no other maximal cone has it)."""
+        facets = self.facet_map()
+        out = []
+        for k, cone in enumerate(self.maximal_cones):
+            local = tuple(self._ray_index.get(r, -1) for r in cone.rays)
+            records = []
+            for normal, incident in zip(cone.facets, cone.facet_incidences):
+                key = frozenset(local[i] for i in incident)
+                others = [j for j, _ in facets[key] if j != k]
+                records.append(FanFacet(key, normal, others[0] if others else None))
+            out.append(FanCone(cone, local, records))
+        return tuple(out)
 
     # -- basic invariants -----------------------------------------------------------------
 
@@ -169,16 +238,43 @@ class Fan:
         lattice = self.face_lattice
         return {d: lattice.faces_of_dim(d) for d in sorted(set(lattice.dims))}
 
-    @property
+    @cached_property
+    def faces(self) -> dict[frozenset[int], int]:
+        """Every cone of the fan but the minimal one (the lineality space), as a set of ray
+        indices, with its dimension: each face once, top down from the maximal cones' facets
+        (:func:`.face_lattice.fan_faces`).  Meaningful for a valid fan."""
+        bottom = self.lineality_dim
+        return fan_faces(self._cones_for_faces(), bottom, lowest=bottom + 1)[0]
+
+    @cached_property
     def f_vector(self) -> tuple[int, ...]:
         """Numbers of cones of dimensions ``lineality_dim + 1 .. dim`` (polymake's ``F_VECTOR``:
-        without the minimal cone)."""
-        return self.face_lattice.f_vector[1:]
+        without the minimal cone), counted without holding every face
+        (:func:`.face_lattice.fan_f_vector`) unless :attr:`faces` is known already."""
+        bottom = self.lineality_dim
+        if "faces" in self.__dict__:
+            counts = [0] * (self.dim - bottom)
+            for dim in self.faces.values():
+                counts[dim - bottom - 1] += 1
+            return tuple(counts)
+        by_dim = fan_f_vector(self._cones_for_faces(), bottom, bottom + 1)
+        return tuple(by_dim.get(d, 0) for d in range(bottom + 1, self.dim + 1))
+
+    def _cones_for_faces(self) -> Iterable[tuple[tuple[int, ...], int, list[frozenset[int]]]]:
+        for k, cone in enumerate(self.maximal_cones):
+            if cone.lineality != self.lineality:
+                raise InputError(f"cone {k} has a larger lineality space than the fan: these cones are not a fan (verify says why)")
+        return ((c.ray_indices, c.cone.dim, [f.rays for f in c.facets]) for c in self.fan_cones)
 
     def facet_map(self) -> dict[frozenset[int], list[tuple[int, IntVector]]]:
         """For each facet of a maximal cone (as ray indices) the maximal cones having it, each
         with its inner normal there."""
         facets: dict[frozenset[int], list[tuple[int, IntVector]]] = {}
+        if "fan_cones" in self.__dict__:
+            for k, c in enumerate(self.fan_cones):
+                for f in c.facets:
+                    facets.setdefault(f.rays, []).append((k, f.normal))
+            return facets
         for k, cone in enumerate(self.maximal_cones):
             local = [self._ray_index.get(r) for r in cone.rays]
             for normal, incident in zip(cone.facets, cone.facet_incidences):
@@ -194,6 +290,10 @@ class Fan:
             return False
         return all(len(cones) == 2 for cones in self.facet_map().values())
 
+    def cone_sets(self) -> set[frozenset[IntVector]]:
+        """The maximal cones as sets of their rays (for comparing fans exactly)."""
+        return {frozenset(self.rays[i] for i in c) for c in self.cone_rays}
+
     def boundary_facets(self) -> list[frozenset[int]]:
         """Facets of maximal cones that lie in only one maximal cone (the support's boundary,
         for a valid pure fan)."""
@@ -205,11 +305,58 @@ class Fan:
 
     # -- checks ---------------------------------------------------------------------------
 
+    source_format: str | None = None  # the format of the file it was read from, if any
+    support: Any = None  # the support the fan claims ("complete", "orthant", a Cone) if known
+
     def verify(self, support: Any = None) -> "Report":
-        """Check the fan axioms and the support exactly; see :func:`.verify.verify`."""
+        """Check the fan axioms and the support exactly (the fan's own :attr:`support` if none
+        is given); see :func:`.verify.verify`."""
         from .verify import verify
 
-        return verify(self, support=support)
+        return verify(self, support=self.support if support is None else support)
+
+    def polytopality(self) -> "Polytopality":
+        """Whether the fan is the normal fan of a polyhedron, with a certificate either way;
+        see :func:`.polytopal.polytopality`."""
+        from .polytopal import polytopality
+
+        return polytopality(self)
+
+    def write(self, path: Any, format: str = "hyperfan", command: str | None = None) -> None:
+        """Write the fan to ``path`` atomically in ``format``: ``hyperfan`` (``hyperfan-fan/1``),
+        ``jsonl`` (the stream ``hyperfan-fan-stream/1``, surface fans only), ``polymake`` or
+        ``gfan``; see :func:`hyperfan.io.write_fan`."""
+        from ..io import write_fan
+
+        write_fan(self, path, format=format, command=command)
+
+    def plot(self, output: Any = None, **options: Any) -> Any:
+        """Draw the fan (matplotlib, ``pip install 'hyperfan[plot]'``) and return the picture;
+        it shows itself in a notebook.  See :func:`hyperfan.plot.fan_pictures.plot_fan`."""
+        from ..plot.fan_pictures import plot_fan
+
+        return plot_fan(self, output, **options)
+
+    def cone_containing(self, point: Sequence[Any]) -> Optional[int]:
+        """The index of a maximal cone containing ``point`` (exact), ``None`` outside the
+        support.  A general fan tests containment cone by cone, the smallest index winning;
+        a secondary fan finds the cone from the point itself (the flip algorithm or the lower
+        hull at the perturbed point), without a scan."""
+        for k, cone in enumerate(self.maximal_cones):
+            if cone.contains(point):
+                return k
+        return None
+
+    @cached_property
+    def _index_of_cone(self) -> dict[tuple, int]:
+        return {cone.key: k for k, cone in enumerate(self.maximal_cones)}
+
+    def index_of(self, cone: Cone) -> int:
+        """The index of a maximal cone (the same point set) in :attr:`maximal_cones`."""
+        try:
+            return self._index_of_cone[cone.key]
+        except KeyError:
+            raise InputError(f"{cone!r} is not a maximal cone of this fan") from None
 
     def refines(self, other: "Fan") -> bool:
         """Whether every cone of this fan lies in a cone of ``other`` and both have the same

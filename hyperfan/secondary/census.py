@@ -194,13 +194,11 @@ def census_row(name: str, decoration: str, surface: DecoratedTriangulation, poly
 
 def _polytopality(fan) -> str:
     try:
-        from ..polyhedra.fan import Fan
-        from ..polyhedra.polytopal import check_certificate, polytopality
+        from ..polyhedra.polytopal import check_certificate
     except ImportError:
         return "unavailable"
-    plain = Fan(fan.rays, [c.ray_indices for c in fan.maximal_cones])
-    result = polytopality(plain)
-    verdict = check_certificate(plain, result.certificate_data())
+    result = fan.polytopality()
+    verdict = check_certificate(fan, result.certificate_data())
     if result.polytopal and verdict.startswith("polytopal"):
         return "yes, checked"
     if not result.polytopal and verdict.startswith("not polytopal"):

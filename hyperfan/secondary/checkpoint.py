@@ -13,9 +13,9 @@ A run (:func:`hyperfan.secondary.parallel.run_reverse_search`) keeps two files:
 
 Invariant: the first ``cones`` cone lines of the stream and the subtrees below ``pending``
 partition the reverse-search tree.  The stream is only appended to, and flushed to disk
-(``fsync``) before the state that covers it is written; the state is written to a temporary
-file, ``fsync``-ed and renamed over the old one (an atomic replacement on POSIX file systems),
-then the folder is ``fsync``-ed.  So a run killed at any moment (SIGKILL, power loss) leaves
+(``fsync``) before the state that covers it is written; the state is written by the one
+atomic writer (:mod:`hyperfan.io.atomic`: a temporary file, ``fsync``-ed and renamed over the
+old one, then the folder ``fsync``-ed).  So a run killed at any moment (SIGKILL, power loss) leaves
 an old or a new state, never a torn one, and at most some cone lines past ``stream_bytes``,
 which resuming cuts off before walking ``pending`` again.  Resuming twice, or from a state
 of a finished run, is harmless.
@@ -24,16 +24,16 @@ of a finished run, is harmless.
 from __future__ import annotations
 
 import json
-import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from ..errors import FormatError, InputError
+from ..io.atomic import atomic_write
 
 CHECKPOINT_FORMAT = "hyperfan-checkpoint/1"
 
-__all__ = ["CHECKPOINT_FORMAT", "State", "write_state", "read_state", "read_json", "stream_path_of", "atomic_write_text"]
+__all__ = ["CHECKPOINT_FORMAT", "State", "write_state", "read_state", "read_json", "stream_path_of"]
 
 
 @dataclass
@@ -69,33 +69,8 @@ def stream_path_of(path: str | Path) -> Path:
     return path.with_name(path.name + ".cones.jsonl")
 
 
-def _fsync_folder(folder: Path) -> None:
-    try:
-        fd = os.open(folder, os.O_RDONLY)
-    except OSError:
-        return
-    try:
-        os.fsync(fd)
-    except OSError:
-        pass
-    finally:
-        os.close(fd)
-
-
-def atomic_write_text(path: str | Path, text: str) -> None:
-    """Replace ``path`` by ``text`` atomically: temporary file, fsync, rename, fsync the folder."""
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    with tmp.open("w") as handle:
-        handle.write(text)
-        handle.flush()
-        os.fsync(handle.fileno())
-    os.replace(tmp, path)
-    _fsync_folder(path.parent if str(path.parent) else Path("."))
-
-
 def write_state(path: str | Path, state: State) -> None:
-    atomic_write_text(path, json.dumps(state.to_json(), separators=(",", ":")) + "\n")
+    atomic_write(path, json.dumps(state.to_json(), separators=(",", ":")) + "\n")
 
 
 def read_json(path: str | Path, missing: str | None = None) -> Any:

@@ -44,8 +44,10 @@ from ..errors import InputError
 from ..surface.formats import from_data, to_data
 from ..surface.triangulation import DecoratedTriangulation
 from .checkpoint import State, read_state, stream_path_of, write_state
-from .fan_stream import dump_line, fan_from_stream, header
-from .reverse_search import ConeRecord, assemble_fan, explore_task, root_of
+from ..io.stream import dump_line, fan_from_stream, header
+from .assembly import assemble_fan
+from .records import ConeRecord
+from .reverse_search import explore_task, root_of
 from .traversal import SurfaceFan
 
 __all__ = ["RunResult", "run_reverse_search", "peak_memory_mib"]

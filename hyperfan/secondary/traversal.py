@@ -25,52 +25,23 @@ from __future__ import annotations
 
 import time
 from collections import deque
-from dataclasses import dataclass, field
-from typing import Callable, NamedTuple, Optional
+from typing import Any, Callable, Optional, Sequence
 
 from ..cached import cached_property
-from ..errors import InternalError
+from ..errors import InputError, InternalError
 from ..gc_pause import paused_garbage_collector
-from ..polyhedra.cone import Cone
-from ..polyhedra.face_lattice import bit_indices, fan_f_vector, fan_faces
+from ..polyhedra.fan import Fan, FanCone, FanFacet
+from ..polyhedra.fan_builder import FanBuilder
 from ..surface.delaunay import PerturbedWeight, flip_to_delaunay
 from ..surface.triangulation import DecoratedTriangulation, half_edge_label
 from .triangulation_cone import TriangulationCone
 
-__all__ = ["FanFacet", "FanCone", "SurfaceFan", "secondary_fan", "first_maximal_cone"]
+__all__ = ["SurfaceFan", "secondary_fan", "first_maximal_cone", "epstein_penner_cells"]
 
 IntVector = tuple[int, ...]
 
 
-class FanFacet(NamedTuple):
-    """A facet of a maximal cone: its rays (global indices), inner normal, the cone across it
-    (``None`` in the orthant's boundary), the edges weakly Delaunay on it (the thesis' flips)
-    and the flips the perturbed flip algorithm made to cross it from this cone (empty when it
-    was crossed from the other side: those flips need not lead across from here).  A named
-    tuple: immutable, and quick to make (a fan has one per facet of every maximal cone)."""
-
-    rays: frozenset[int]
-    normal: IntVector
-    neighbour: Optional[int]
-    weakly_delaunay: tuple[int, ...]
-    flip_sequence: tuple[int, ...] = ()
-
-    @property
-    def in_boundary(self) -> bool:
-        return self.neighbour is None
-
-
-@dataclass
-class FanCone:
-    """A maximal cone with a triangulation that is Delaunay on it."""
-
-    cone: Cone
-    ray_indices: tuple[int, ...]
-    triangulation: DecoratedTriangulation
-    removed_edges: tuple[int, ...]
-    facets: list[FanFacet] = field(default_factory=list)
-
-    def epstein_penner_cells(self) -> list[tuple[int, ...]]:
+def epstein_penner_cells(self) -> list[tuple[int, ...]]:
         """The cells of the Epstein-Penner decomposition: the triangulation with the edges
         weakly Delaunay on the whole cone removed, each cell as its boundary cycle."""
         return epstein_penner_cells(self.triangulation, self.removed_edges)
@@ -101,55 +72,77 @@ def format_cycle(cycle: tuple[int, ...]) -> str:
     return "(" + ",".join(half_edge_label(h) for h in cycle) + ")"
 
 
-class SurfaceFan:
-    """The secondary fan of a decorated surface (see :func:`secondary_fan`).
+class SurfaceFan(Fan):
+    """The secondary fan of a decorated surface (see :func:`secondary_fan`): a
+    :class:`~hyperfan.polyhedra.fan.Fan` in the orthant of horocycle lengths whose
+    :attr:`fan_cones` carry, per maximal cone, a triangulation Delaunay on it and its edges
+    weakly Delaunay on the whole cone, and per facet the thesis' flips and the flips that
+    crossed it.
 
-    ``rays`` are primitive integer vectors sorted lexicographically; ``maximal_cones`` are
-    :class:`FanCone` sorted by their ray indices; the numbering of punctures (coordinates) is
-    the input surface's.
+    ``rays`` are primitive integer vectors sorted lexicographically; the maximal cones are
+    sorted by their ray indices; the numbering of punctures (coordinates) is the input
+    surface's.  ``orbits`` is set when the fan was traversed by orbits of its isometry group
+    (:func:`hyperfan.secondary.orbits.symmetric_fan`).
     """
 
-    def __init__(self, surface: DecoratedTriangulation, rays: list[IntVector], cones: list[FanCone], seconds: float):
+    support = "orthant"
+
+    def __init__(self, surface: DecoratedTriangulation, rays: Sequence[IntVector], cones: Sequence[FanCone], seconds: float = 0.0,
+                 orbits: Any = None):
+        self._init_known(rays, cones, (), surface.num_punctures)
         self.surface = surface
-        self.rays = rays
-        self.maximal_cones = cones
         self.seconds = seconds
+        self.orbits = orbits
 
     @property
-    def ambient_dim(self) -> int:
-        return self.surface.num_punctures
-
-    @cached_property
-    def faces(self) -> dict[frozenset[int], int]:
-        """Every non-zero cone of the fan, as a set of ray indices, with its dimension (each
-        face once, top down from the maximal cones' facets: :func:`fan_faces`)."""
-        with paused_garbage_collector():
-            return fan_faces(self._cones_for_faces(), 0, lowest=1)[0]
-
-    @cached_property
-    def f_vector(self) -> tuple[int, ...]:
-        """Numbers of cones of dimension 1, 2, ..., n (the zero cone left out, as polymake does),
-        counted without holding every face (:func:`fan_f_vector`)."""
-        if "faces" in self.__dict__:
-            counts = [0] * self.ambient_dim
-            for dim in self.faces.values():
-                counts[dim - 1] += 1
-            return tuple(counts)
-        with paused_garbage_collector():
-            by_dim = fan_f_vector(self._cones_for_faces(), 0, 1)
-        return tuple(by_dim.get(d, 0) for d in range(1, self.ambient_dim + 1))
+    def dim(self) -> int:  # type: ignore[override]
+        return self.ambient_dim if self.fan_cones else 0
 
     def _cones_for_faces(self):
-        return ((c.ray_indices, self.ambient_dim, [f.rays for f in c.facets]) for c in self.maximal_cones)
+        n = self.ambient_dim
+        return ((c.ray_indices, n, [f.rays for f in c.facets]) for c in self.fan_cones)
 
-    def boundary_facets(self) -> list[frozenset[int]]:
-        """Facets of maximal cones that lie in the orthant's boundary."""
-        return sorted({f.rays for c in self.maximal_cones for f in c.facets if f.in_boundary}, key=sorted)
+    @cached_property
+    def faces(self) -> dict[frozenset[int], int]:  # type: ignore[override]
+        with paused_garbage_collector():
+            return Fan.faces.func(self)  # type: ignore[attr-defined]
+
+    @cached_property
+    def f_vector(self) -> tuple[int, ...]:  # type: ignore[override]
+        with paused_garbage_collector():
+            return Fan.f_vector.func(self)  # type: ignore[attr-defined]
+
+    def __repr__(self) -> str:
+        return f"<SurfaceFan of {self.surface!r}: {len(self.fan_cones)} maximal cones, {len(self.rays)} rays, f-vector {self.f_vector}>"
+
+    def epstein_penner_cells(self, index: int) -> list[tuple[int, ...]]:
+        """The cells of the Epstein-Penner decomposition on maximal cone ``index``: its
+        triangulation with the edges weakly Delaunay on the whole cone removed."""
+        c = self.fan_cones[index]
+        return epstein_penner_cells(c.triangulation, c.removed_edges)
+
+    def cone_containing(self, point: Sequence[Any]) -> Optional[int]:
+        """The maximal cone whose triangulation is Delaunay at the decoration ``point``
+        (horocycle lengths, all ``>= 0``, not all 0): the flip algorithm from the surface at
+        the perturbed weight ``point + t e_1 + t^2 e_2 + ...`` ends at a triangulation whose
+        cone is full-dimensional and contains ``point``; the Epstein-Penner decomposition at
+        ``point`` is that triangulation with the edges weakly Delaunay at ``point`` removed.
+        The cone is found by its canonical form (a dictionary look-up), not by a scan.
+        ``None`` for a point outside the orthant."""
+        numbers = self.surface.backend
+        weight = tuple(numbers.parse(x) if isinstance(x, str) else x for x in point)
+        if len(weight) != self.ambient_dim:
+            raise InputError(f"a decoration of this surface has {self.ambient_dim} horocycle lengths, not {len(weight)}")
+        if any(x < 0 for x in weight) or not any(weight):
+            return None
+        t, _ = flip_to_delaunay(self.surface, PerturbedWeight(weight))
+        cone = TriangulationCone(t).cone
+        return self._index_of_cone.get(cone.key)
 
     def interior_facets(self) -> dict[frozenset[int], list[int]]:
         """Each interior facet with the maximal cones it belongs to."""
         result: dict[frozenset[int], list[int]] = {}
-        for index, c in enumerate(self.maximal_cones):
+        for index, c in enumerate(self.fan_cones):
             for f in c.facets:
                 if not f.in_boundary:
                     result.setdefault(f.rays, []).append(index)
@@ -157,13 +150,13 @@ class SurfaceFan:
 
     def facets_needing_several_flips(self) -> list[frozenset[int]]:
         """Interior facets where more than one edge is weakly Delaunay (seen from either side)."""
-        return sorted({f.rays for c in self.maximal_cones for f in c.facets if not f.in_boundary and len(f.weakly_delaunay) > 1}, key=sorted)
+        return sorted({f.rays for c in self.fan_cones for f in c.facets if not f.in_boundary and len(f.weakly_delaunay) > 1}, key=sorted)
 
     def facets_with_noncommuting_flips(self) -> list[frozenset[int]]:
         """Interior facets whose weakly Delaunay edges include two that share a triangle, so
         that flipping them in different orders differs (thesis, 5.2)."""
         found = set()
-        for c in self.maximal_cones:
+        for c in self.fan_cones:
             t = c.triangulation
             for f in c.facets:
                 if f.in_boundary:
@@ -173,16 +166,12 @@ class SurfaceFan:
                     found.add(f.rays)
         return sorted(found, key=sorted)
 
-    def cone_sets(self) -> set[frozenset[IntVector]]:
-        """The maximal cones as sets of their rays (for comparing fans exactly)."""
-        return {frozenset(self.rays[i] for i in c.ray_indices) for c in self.maximal_cones}
-
     def summary(self) -> dict[str, object]:
         return {
             "punctures": self.ambient_dim,
             "genus": self.surface.genus,
             "edges": self.surface.num_edges,
-            "maximal cones": len(self.maximal_cones),
+            "maximal cones": len(self.fan_cones),
             "rays": len(self.rays),
             "f-vector": " ".join(map(str, self.f_vector)),
             "facets needing several flips": len(self.facets_needing_several_flips()),
@@ -223,32 +212,15 @@ def _secondary_fan(surface: DecoratedTriangulation, progress: ProgressCallback |
     start = TriangulationCone(first_maximal_cone(surface))
     if not start.cone.is_full_dimensional:
         raise InternalError("the perturbed flip algorithm from (1,...,1) ended at a cone that is not full-dimensional")
-    ray_index: dict[IntVector, int] = {}
+    builder = FanBuilder()
+    owners, facet_keys = builder.owners, builder.facet_keys
     found: list[TriangulationCone] = []
-    ray_lists: list[tuple[int, ...]] = []
-    index_of: dict[tuple, int] = {}
-    # facet (global ray set) -> (that set, the known cones having it): one set object per facet
-    owners: dict[frozenset[int], tuple[frozenset[int], list[int]]] = {}
-    facet_keys: list[list[frozenset[int]]] = []  # per cone, its facets' global ray sets
     queue: deque[int] = deque()
 
     def discover(tc: TriangulationCone) -> int:
-        index = len(found)
         found.append(tc)
-        index_of[tc.cone.key] = index
-        rays = tuple([ray_index.setdefault(r, len(ray_index)) for r in tc.cone.rays])
-        ray_lists.append(rays)
-        keys = []
-        for mask in tc.cone.facet_masks:
-            key = frozenset([rays[j] for j in bit_indices(mask)])
-            key, having = owners.setdefault(key, (key, []))
-            keys.append(key)
-            having.append(index)
-            if len(having) > 2:
-                raise InternalError("three maximal cones share a facet: the cones found do not form a fan")
-        facet_keys.append(keys)
-        queue.append(index)
-        return index
+        queue.append(builder.add_masks(tc.cone.rays, tc.cone.facet_masks))
+        return len(found) - 1
 
     discover(start)
     facets: list[list[FanFacet]] = []
@@ -268,9 +240,8 @@ def _secondary_fan(surface: DecoratedTriangulation, progress: ProgressCallback |
                 records.append(FanFacet(rays, normal, others[0], weak))  # crossed from the other side
                 continue
             other, flips = tc.cross(i)
-            key = other.cone.key
-            if key in index_of:
-                neighbour = index_of[key]
+            neighbour = builder.find(other.cone.rays)
+            if neighbour is not None:
                 if neighbour not in others:
                     raise InternalError("crossing a facet reached a known cone that does not have that facet")
             else:
@@ -284,43 +255,28 @@ def _secondary_fan(surface: DecoratedTriangulation, progress: ProgressCallback |
         tc.release_crossing_data()
         if progress is not None:
             progress(len(facets), len(found))
-    owners.clear()
-    index_of.clear()
-    return _canonical_fan(surface, found, ray_lists, facets, ray_index, time.perf_counter() - started)
+    return _canonical_fan(surface, builder, found, facets, time.perf_counter() - started)
 
 
-def _canonical_fan(surface, found, ray_lists, facets, ray_index, seconds) -> SurfaceFan:
-    old_rays = sorted(ray_index, key=ray_index.__getitem__)
-    order = sorted(range(len(old_rays)), key=lambda i: old_rays[i])
-    new_of_old = {old: new for new, old in enumerate(order)}
-    rays = [old_rays[i] for i in order]
-    cone_keys = [tuple(sorted(new_of_old[i] for i in rl)) for rl in ray_lists]
-    cone_order = sorted(range(len(found)), key=lambda i: cone_keys[i])
-    new_cone = {old: new for new, old in enumerate(cone_order)}
+def _canonical_fan(surface, builder: FanBuilder, found, facets, seconds) -> SurfaceFan:
+    """The fan numbered canonically (:meth:`FanBuilder.numbering`), its facets' records
+    renumbered (the facet records are freed as they are renumbered)."""
+    numbering = builder.numbering()
+    builder.owners.clear()
+    new_cone = numbering.new_cone
     cones = []
-    renamed: dict[frozenset[int], frozenset[int]] = {}  # one set object per facet, shared by its two cones
-    for old in cone_order:
+    for old in numbering.cone_order:
         tc = found[old]
-        local_to_global = tuple(new_of_old[i] for i in ray_lists[old])
         old_facets, facets[old] = facets[old], []  # freed as we go
         records = [
             FanFacet(
-                _renamed(renamed, f.rays, new_of_old),
+                numbering.facet(old, i),
                 f.normal,
                 None if f.neighbour is None else new_cone[f.neighbour],
                 f.weakly_delaunay,
                 f.flip_sequence,
             )
-            for f in old_facets
+            for i, f in enumerate(old_facets)
         ]
-        cones.append(FanCone(tc.cone, local_to_global, tc.triangulation, tc.trivial_edges, records))
-    return SurfaceFan(surface, rays, cones, seconds)
-
-
-def _renamed(renamed: dict[frozenset[int], frozenset[int]], rays: frozenset[int], new_of_old: dict[int, int]) -> frozenset[int]:
-    """``rays`` renumbered; the second time a facet's set is asked for (its other cone), the
-    same object as the first, and forgotten."""
-    if rays in renamed:
-        return renamed.pop(rays)
-    result = renamed[rays] = frozenset(new_of_old[i] for i in rays)
-    return result
+        cones.append(FanCone(tc.cone, numbering.local_rays(old), records, tc.triangulation, tc.trivial_edges))
+    return SurfaceFan(surface, numbering.rays, cones, seconds)

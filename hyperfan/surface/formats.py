@@ -97,11 +97,11 @@ def read_surface(path: str | Path, backend: Any = None) -> DecoratedTriangulatio
 
 
 def write_surface(t: DecoratedTriangulation, path: str | Path, fmt: str = "hyperfan") -> None:
-    """Write ``t`` (atomically: a temporary file renamed into place)."""
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(dumps(t, fmt))
-    tmp.replace(path)
+    """Write ``t`` atomically (:mod:`hyperfan.io.atomic`, a leaf module every layer that
+    writes files uses)."""
+    from ..io.atomic import atomic_write
+
+    atomic_write(path, dumps(t, fmt))
 
 
 # -- hyperfan -------------------------------------------------------------------------------

@@ -27,7 +27,8 @@ the last line, only in a complete file
 
 A file without the end line is incomplete (a run still going, or killed: its checkpoint
 can resume it).  :func:`read_stream` checks the header and, by default, the end line;
-:func:`fan_from_stream` builds the :class:`~hyperfan.secondary.traversal.SurfaceFan`;
+:func:`fan_from_stream` builds the :class:`~hyperfan.secondary.traversal.SurfaceFan`
+(what :func:`hyperfan.io.read_fan` returns for such a file);
 :func:`stream_summary` counts cones, rays and the f-vector in one pass, holding each cone's
 rays and facets as small integers, never the cones' triangulations.
 """
@@ -36,18 +37,17 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import IO, TYPE_CHECKING, Any, Iterator
+from typing import IO, Any, Iterator
 
 from .. import __version__
 from ..errors import FormatError
+from ..polyhedra.face_lattice import fan_f_vector
+from ..secondary.assembly import assemble_fan
+from ..secondary.records import ConeRecord, records_of_fan
+from ..secondary.traversal import SurfaceFan
 from ..surface.formats import from_data, to_data
 from ..surface.triangulation import DecoratedTriangulation
-from ..polyhedra.face_lattice import fan_f_vector
-from .reverse_search import ConeRecord, assemble_fan
-from .traversal import SurfaceFan
-
-if TYPE_CHECKING:  # pragma: no cover
-    from ..polyhedra.fan_formats import FanFile
+from .atomic import atomic_writer
 
 STREAM_FORMAT = "hyperfan-fan-stream/1"
 
@@ -58,9 +58,9 @@ __all__ = [
     "is_stream_file",
     "read_stream",
     "fan_from_stream",
-    "plain_fan_from_stream",
     "stream_summary",
     "write_stream",
+    "write_fan_stream",
 ]
 
 
@@ -144,22 +144,6 @@ def is_stream_file(path: str | Path) -> bool:
     return isinstance(head, dict) and head.get("format") == STREAM_FORMAT
 
 
-def plain_fan_from_stream(path: str | Path) -> "FanFile":
-    """The maximal cones of a complete streamed fan file as a plain
-    :class:`~hyperfan.polyhedra.fan.Fan` (rays sorted, support the orthant), for
-    ``hyperfan verify`` and ``hyperfan polytopal``: one pass, one line at a time."""
-    from ..polyhedra.fan import Fan
-    from ..polyhedra.fan_formats import FanFile
-
-    head, records = read_stream(path)
-    ray_index: dict[tuple[int, ...], int] = {}
-    cones = [[ray_index.setdefault(tuple(r), len(ray_index)) for r in record.rays] for record in records]
-    order = sorted(ray_index)
-    new = {ray_index[r]: i for i, r in enumerate(order)}
-    fan = Fan(order, [[new[i] for i in cone] for cone in cones], ambient_dim=head["ambient_dim"])
-    return FanFile(fan, "orthant", "hyperfan-stream")
-
-
 def fan_from_stream(path: str | Path, seconds: float = 0.0, backend: Any = None) -> SurfaceFan:
     """The whole fan of a complete streamed fan file (checked as :func:`assemble_fan` does)."""
     head, records = read_stream(path)
@@ -169,16 +153,21 @@ def fan_from_stream(path: str | Path, seconds: float = 0.0, backend: Any = None)
 
 def write_stream(path: str | Path, surface: DecoratedTriangulation, root_point: tuple[int, ...], records: list[ConeRecord]) -> None:
     """Write a complete streamed fan file (atomically) from records held in memory."""
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
     rays: set[tuple[int, ...]] = set()
-    with tmp.open("w") as handle:
+    with atomic_writer(path) as handle:
         handle.write(dump_line(header(surface, root_point)))
         for record in records:
             rays.update(record.rays)
             handle.write(dump_line(record.to_json()))
         handle.write(dump_line({"end": True, "maximal_cones": len(records), "rays": len(rays)}))
-    tmp.replace(path)
+
+
+def write_fan_stream(fan: SurfaceFan, path: str | Path) -> None:
+    """Write a surface fan as a complete streamed fan file (atomically); the header's root
+    point is the reverse-search root's (:func:`~hyperfan.secondary.reverse_search.root_of`)."""
+    from ..secondary.reverse_search import root_of
+
+    write_stream(path, fan.surface, root_of(fan.surface)[1], records_of_fan(fan))
 
 
 def stream_summary(path: str | Path) -> dict[str, Any]:

@@ -1,0 +1,147 @@
+"""Fan files in and out: one reader and one writer per format, one atomic writer.
+
+``read_fan(path)`` recognises the format by content and returns the fan, with the support
+the file claims as its ``support`` (``"complete"``, ``"orthant"``, a
+:class:`~hyperfan.polyhedra.cone.Cone`, or ``None``) and the format as ``source_format``:
+
+========================  ==========================================  =======================
+format                    file                                        fan returned
+========================  ==========================================  =======================
+``hyperfan``              ``hyperfan-fan/1`` JSON (:mod:`.fan_json`)   surface, planar or plain
+``jsonl``                 ``hyperfan-fan-stream/1`` (:mod:`.stream`)  surface fan
+``orbits``                ``hyperfan-fan-orbits/1`` (:mod:`.orbits`)  surface fan, with orbits
+``polymake``              ``fan::PolyhedralFan`` (:mod:`.polymake`)   plain fan
+``gfan``                  gfan's text (:mod:`.gfan`)                   plain fan
+========================  ==========================================  =======================
+
+``write_fan(fan, path, format)`` writes ``hyperfan``, ``jsonl`` (surface fans), ``orbits``
+(fans traversed by orbits), ``polymake`` or ``gfan``, always through
+:func:`.atomic.atomic_write`.  (``Fan.write`` is the same.)
+
+>>> from hyperfan.polyhedra.fan import Fan
+>>> fan = Fan([(1, 0), (0, 1), (-1, -1)], [[0, 1], [1, 2], [2, 0]])
+>>> parse_fan(to_text(fan, "gfan")) == fan == parse_fan(to_text(fan, "polymake"))
+True
+>>> parse_fan(to_text(fan, "hyperfan", support="complete")).support
+'complete'
+
+Nothing here is imported by ``import hyperfan.io`` but this module; the format modules
+load when first used.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+from ..errors import FormatError, InputError
+
+__all__ = ["FORMATS", "read_fan", "parse_fan", "write_fan", "to_text", "atomic_write"]
+
+FORMATS = ("hyperfan", "jsonl", "orbits", "polymake", "gfan")
+
+
+def atomic_write(path: str | Path, content: str | bytes) -> None:
+    """See :func:`.atomic.atomic_write`."""
+    from .atomic import atomic_write as write
+
+    write(path, content)
+
+
+def read_fan(path: str | Path) -> Any:
+    """The fan in ``path``, any of the formats above (:class:`FormatError` naming the
+    problem otherwise)."""
+    from .stream import STREAM_FORMAT, fan_from_stream
+
+    try:
+        with Path(path).open(encoding="utf-8") as handle:
+            first = handle.readline()
+    except OSError as error:
+        raise FormatError(f"cannot read {path}: {error.strerror}") from None
+    except UnicodeDecodeError:
+        raise FormatError(f"{path}: not a text file") from None
+    if STREAM_FORMAT in first:
+        fan = fan_from_stream(path)
+        fan.source_format = "jsonl"
+        return fan
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except OSError as error:
+        raise FormatError(f"cannot read {path}: {error.strerror}") from None
+    except UnicodeDecodeError:
+        raise FormatError(f"{path}: not a text file") from None
+    return parse_fan(text, str(path))
+
+
+def parse_fan(text: str, name: str = "<string>") -> Any:
+    """The fan of a file's text (see :func:`read_fan`; not the stream, which is read by line)."""
+    from . import fan_json, gfan, orbits, polymake
+
+    try:
+        if text.lstrip().startswith("{"):
+            try:
+                data = json.loads(text)
+            except json.JSONDecodeError as error:
+                raise FormatError(f"{name}: malformed JSON at line {error.lineno}: {error.msg}") from None
+            if not isinstance(data, dict):
+                raise FormatError(f"{name}: a fan file is a JSON object")
+            if data.get("format") == fan_json.FORMAT:
+                fan, kind = fan_json.fan_from_data(data, name), "hyperfan"
+            elif data.get("format") == orbits.ORBITS_FORMAT:
+                fan, kind = orbits.fan_from_orbits(data, name), "orbits"
+            elif "_type" in data or "SECONDARY_FAN" in data:
+                fan, kind = polymake.fan_from_polymake(data, name), "polymake"
+            else:
+                raise FormatError(
+                    f'{name}: JSON, but neither a hyperfan fan ("format": "{fan_json.FORMAT}"), an orbits file '
+                    f'("format": "{orbits.ORBITS_FORMAT}") nor a polymake PolyhedralFan ("_type")'
+                )
+        elif gfan.looks_like_gfan(text):
+            fan, kind = gfan.fan_from_gfan(text, name), "gfan"
+        else:
+            raise FormatError(f"{name}: not a fan file (hyperfan JSON or JSON lines, polymake JSON or gfan text)")
+    except FormatError:
+        raise
+    except InputError as error:
+        raise FormatError(f"{name}: {error}") from None
+    fan.source_format = kind
+    return fan
+
+
+def to_text(fan: Any, format: str = "hyperfan", command: str | None = None, support: Any = None) -> str:
+    """The text of ``fan`` in ``format`` (``hyperfan``, ``orbits``, ``polymake`` or ``gfan``;
+    the stream is written by :func:`write_fan`)."""
+    if format == "hyperfan":
+        from .fan_json import fan_to_data
+
+        return json.dumps(fan_to_data(fan, command, support), separators=(",", ":")) + "\n"
+    if format == "orbits":
+        from .orbits import orbits_to_data
+
+        return json.dumps(orbits_to_data(fan, command), separators=(",", ":")) + "\n"
+    if format == "polymake":
+        from .polymake import to_polymake_text
+
+        return to_polymake_text(fan, support)
+    if format == "gfan":
+        from .gfan import to_gfan_text
+
+        return to_gfan_text(fan, support)
+    raise InputError(f"unknown fan format {format!r}: use one of {', '.join(FORMATS)}")
+
+
+def write_fan(fan: Any, path: str | Path, format: str = "hyperfan", command: str | None = None, support: Any = None) -> None:
+    """Write ``fan`` to ``path`` atomically in ``format`` (see the module docstring)."""
+    if format == "jsonl":
+        from ..secondary.traversal import SurfaceFan
+        from .stream import write_fan_stream
+
+        if not isinstance(fan, SurfaceFan):
+            raise InputError("the stream format hyperfan-fan-stream/1 holds surface fans only")
+        write_fan_stream(fan, path)
+        return
+    if format not in FORMATS:
+        raise InputError(f"unknown fan format {format!r}: use one of {', '.join(FORMATS)}")
+    text = to_text(fan, format, command, support)
+    atomic_write(path, text)
