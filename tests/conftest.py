@@ -10,8 +10,13 @@ from __future__ import annotations
 
 import os
 import shutil
+import subprocess
+import sys
+from pathlib import Path
 
 import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
 
 PEER_EXECUTABLES = {
     "polymake": "polymake",
@@ -43,3 +48,20 @@ def gfan() -> str:
 @pytest.fixture
 def topcom() -> str:
     return require_peer("topcom")
+
+
+# fan files written by the command line, once per session (the polyhedra and io tests read them)
+
+
+@pytest.fixture(scope="session")
+def tetrahedron_fan_file(tmp_path_factory) -> Path:
+    path = tmp_path_factory.mktemp("fans") / "tetrahedron.json"
+    subprocess.run([sys.executable, "-m", "hyperfan", "fan", str(ROOT / "examples" / "tetrahedron.json"), "-o", str(path), "--quiet"], check=True, capture_output=True)
+    return path
+
+
+@pytest.fixture(scope="session")
+def sphere6_fan_file(tmp_path_factory) -> Path:
+    path = tmp_path_factory.mktemp("fans") / "sphere6.json"
+    subprocess.run([sys.executable, "-m", "hyperfan", "fan", str(ROOT / "examples" / "sphere6.json"), "-o", str(path), "--quiet"], check=True, capture_output=True)
+    return path

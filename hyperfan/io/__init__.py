@@ -62,7 +62,7 @@ def read_fan(path: str | Path) -> Any:
     except UnicodeDecodeError:
         raise FormatError(f"{path}: not a text file") from None
     if STREAM_FORMAT in first:
-        fan = fan_from_stream(path)
+        fan = fan_from_stream(path, check=False)  # verify, not the reader, judges the cones
         fan.source_format = "jsonl"
         return fan
     try:
@@ -94,8 +94,8 @@ def parse_fan(text: str, name: str = "<string>") -> Any:
                 fan, kind = polymake.fan_from_polymake(data, name), "polymake"
             else:
                 raise FormatError(
-                    f'{name}: JSON, but neither a hyperfan fan ("format": "{fan_json.FORMAT}"), an orbits file '
-                    f'("format": "{orbits.ORBITS_FORMAT}") nor a polymake PolyhedralFan ("_type")'
+                    f'{name}: not a hyperfan fan file (JSON, but neither "format": "{fan_json.FORMAT}" or '
+                    f'"{orbits.ORBITS_FORMAT}" nor a polymake PolyhedralFan "_type")'
                 )
         elif gfan.looks_like_gfan(text):
             fan, kind = gfan.fan_from_gfan(text, name), "gfan"

@@ -5,7 +5,9 @@ Blocks ``NAME`` followed by lines up to a blank line; ``RAYS`` rows (``# 3`` com
 for a support, so hyperfan writes it as a comment line ``# support: orthant`` (``complete``,
 or ``inequalities ... equations ...``) before the first block, which gfan skips and
 :func:`fan_from_gfan` reads back.  The writer prints what gfan prints, block for block
-(cones of one dimension sorted, the first of each dimension marked).
+(cones of one dimension sorted, the first of each dimension marked; the maximal cones in
+the fan's order within each dimension, so that cone indices survive the round trip: the
+secondary fans' order is gfan's).
 """
 
 from __future__ import annotations
@@ -94,10 +96,10 @@ def to_gfan_text(fan: Fan, support: Any = None) -> str:
     def rows(vectors: Iterable[Sequence[int]]) -> list[str]:
         return [" ".join(map(str, v)) for v in vectors]
 
-    def cone_lines(groups: dict[int, list[tuple[int, ...]]]) -> list[str]:
+    def cone_lines(groups: dict[int, list[tuple[int, ...]]], order: bool = True) -> list[str]:
         lines = []
         for dim in sorted(groups):
-            for k, cone in enumerate(sorted(groups[dim])):
+            for k, cone in enumerate(sorted(groups[dim]) if order else groups[dim]):
                 text = "{" + " ".join(map(str, cone)) + "}"
                 lines.append(f"{text}\t# Dimension {dim}" if k == 0 else text)
         return lines
@@ -121,7 +123,7 @@ def to_gfan_text(fan: Fan, support: Any = None) -> str:
         ("SIMPLICIAL", [str(int(simplicial))]),
         ("PURE", [str(int(fan.is_pure))]),
         ("CONES", cone_lines(by_dim)),
-        ("MAXIMAL_CONES", cone_lines(maximal)),
+        ("MAXIMAL_CONES", cone_lines(maximal, order=False)),  # the fan's order within a dimension
     ]
     support = fan.support if support is None else support
     out = ["_application fan", "_version 2.2", "_type SymmetricFan", ""]

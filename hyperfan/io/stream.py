@@ -144,11 +144,13 @@ def is_stream_file(path: str | Path) -> bool:
     return isinstance(head, dict) and head.get("format") == STREAM_FORMAT
 
 
-def fan_from_stream(path: str | Path, seconds: float = 0.0, backend: Any = None) -> SurfaceFan:
-    """The whole fan of a complete streamed fan file (checked as :func:`assemble_fan` does)."""
+def fan_from_stream(path: str | Path, seconds: float = 0.0, backend: Any = None, check: bool = True) -> SurfaceFan:
+    """The whole fan of a complete streamed fan file (checked as :func:`assemble_fan` does,
+    unless ``check=False``: then a file whose cones miss some of the fan is read as it is, and
+    :func:`~hyperfan.polyhedra.verify.verify` says what is wrong with it)."""
     head, records = read_stream(path)
     surface = from_data(head["surface"], backend)
-    return assemble_fan(surface, records, seconds)
+    return assemble_fan(surface, records, seconds, check=check)
 
 
 def write_stream(path: str | Path, surface: DecoratedTriangulation, root_point: tuple[int, ...], records: list[ConeRecord]) -> None:

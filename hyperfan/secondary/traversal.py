@@ -176,6 +176,7 @@ class SurfaceFan(Fan):
             "f-vector": " ".join(map(str, self.f_vector)),
             "facets needing several flips": len(self.facets_needing_several_flips()),
             "facets with non-commuting flips": len(self.facets_with_noncommuting_flips()),
+            **(self.orbits.summary() if self.orbits is not None else {}),
             "time": f"{self.seconds:.2f} s",
         }
 

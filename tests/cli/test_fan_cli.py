@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 from hyperfan.cli.main import main
-from hyperfan.secondary.fan_file import read_fan_data, surface_of
+from hyperfan.io import read_fan
 from hyperfan.surface.formats import read_surface, to_data
 from hyperfan.surface.library import tetrahedron
 
@@ -92,11 +92,12 @@ def test_output_file(tmp_path, capsys):
     assert main(["fan", str(EXAMPLES / "tetrahedron.json"), "--quiet", "-o", str(out)]) == 0
     fields = summary(capsys.readouterr().out)
     assert fields["written"] == str(out)
-    data = read_fan_data(out)
+    data = json.loads(out.read_text())
     assert data["format"] == "hyperfan-fan/1"
     assert len(data["maximal_cones"]) == 47 and data["f_vector"] == [42, 132, 138, 47]
-    assert surface_of(data) == read_surface(EXAMPLES / "tetrahedron.json")
-    assert not list(tmp_path.glob("*.tmp"))
+    fan = read_fan(out)
+    assert fan.surface == read_surface(EXAMPLES / "tetrahedron.json") and len(fan) == 47
+    assert [p.name for p in tmp_path.iterdir()] == ["fan.json"]  # no temporary file left
 
 
 def test_output_file_records_the_command(tmp_path):

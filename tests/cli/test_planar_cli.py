@@ -9,7 +9,7 @@ import sys
 import pytest
 
 from hyperfan.cli.main import main
-from hyperfan.planar.formats import read_gfan_fan
+from hyperfan.io import read_fan
 
 HEXAGON = "0 0\n1 1\n2 4\n3 9\n4 16\n5 25\n"
 
@@ -49,8 +49,8 @@ def test_hyperfan_fan_file(hexagon, tmp_path, capsys):
 def test_gfan_and_polymake_formats(hexagon, tmp_path):
     gfan_file, polymake_file = tmp_path / "fan.gfan", tmp_path / "fan.poly"
     assert main(["planar", str(hexagon), "-o", str(gfan_file), "--format", "gfan"]) == 0
-    rays, lineality, cones = read_gfan_fan(gfan_file.read_text())
-    assert len(rays) == 9 and len(lineality) == 3 and len(cones) == 14
+    fan = read_fan(gfan_file)
+    assert len(fan.rays) == 9 and len(fan.lineality) == 3 and len(fan) == 14 and fan.support == "complete"
     assert main(["planar", str(hexagon), "-o", str(polymake_file), "--format", "polymake"]) == 0
     data = json.loads(polymake_file.read_text())
     assert data["_type"] == "fan::PolyhedralFan<Rational>" and data["_ns"]["polymake"][0] == "https://polymake.org"

@@ -14,7 +14,7 @@ import pytest
 from hyperfan.cli.main import main
 from hyperfan.polyhedra.examples import mother_of_all_examples as mother
 from hyperfan.polyhedra.fan import Fan
-from hyperfan.polyhedra.fan_formats import write_fan
+from hyperfan.io import write_fan
 from hyperfan.polyhedra.polytopal import check_certificate
 
 PEERS = Path(__file__).resolve().parents[3] / "shared" / "peers" / "planar"

@@ -18,7 +18,7 @@ import hyperfan.surface.delaunay as delaunay
 from hyperfan import read_surface, secondary_fan
 from hyperfan.cli.main import main
 from hyperfan.numbers import get_backend
-from hyperfan.secondary.fan_file import fan_to_data
+from hyperfan.io.fan_json import fan_to_data
 from hyperfan.surface.library import hexagonal_torus, thrice_punctured_sphere
 from hyperfan.surface.triangulation import DecoratedTriangulation
 
@@ -73,7 +73,7 @@ def fan_with(surface: DecoratedTriangulation, backend: str, monkeypatch: pytest.
     fan = secondary_fan(converted)
     monkeypatch.undo()
     assert spy.flips > 0 and spy.forms > 0, "the spies saw nothing: did the flip or form code move?"
-    for cone in fan.maximal_cones:
+    for cone in fan.fan_cones:
         t = cone.triangulation
         assert t.backend.name == backend
         spy.check("a cone's triangulation", t.lengths)

@@ -7,6 +7,7 @@ import random
 
 import pytest
 
+from hyperfan.polyhedra.cone import Cone
 from hyperfan.planar.fan import quotient_cone, secondary_fan
 from hyperfan.planar.points import PointConfiguration
 from hyperfan.planar.secondary_polytope import SecondaryPolytope, check_normal_fan
@@ -27,7 +28,7 @@ def test_convex_ngons_have_catalan_many_triangulations_all_regular(n):
     assert fan.num_regular == fan.num_fine_regular == catalan(n - 2)
     # the associahedron: simple, so the fan is simplicial; n(n-3)/2 diagonals = rays
     assert len(fan.rays) == n * (n - 3) // 2
-    assert all(len(c.ray_indices) == n - 3 for c in fan.maximal_cones)
+    assert all(len(c.ray_indices) == n - 3 for c in fan.fan_cones)
 
 
 def test_convex_heptagon_with_rational_coordinates_on_a_circle():
@@ -47,7 +48,7 @@ def test_mother_of_all_examples_has_16_regular_triangulations():
 
 def test_a_triangle_has_only_the_lineality_space():
     fan = secondary_fan(PointConfiguration([(0, 0), (1, 0), (0, 1)]))
-    assert fan.num_regular == 1 and fan.rays == [] and fan.f_vector == ()
+    assert fan.num_regular == 1 and fan.rays == () and fan.f_vector == ()
     assert check_normal_fan(fan).ok
 
 
@@ -56,7 +57,7 @@ def test_collinear_points_leave_and_enter():
     # subdivision, including those dropping edge points and the inner point
     config = PointConfiguration([(0, 0), (4, 0), (0, 4), (1, 0), (2, 0), (3, 0), (1, 1)])
     fan = secondary_fan(config)
-    used = {c.triangulation.used_points for c in fan.maximal_cones}
+    used = {c.triangulation.used_points for c in fan.fan_cones}
     assert frozenset({0, 1, 2}) in used and frozenset(range(7)) in used
     # every subset of the edge points and the inner point is used by some triangulation
     assert len(used) == 16
@@ -83,7 +84,7 @@ def test_huge_coordinates():
     big = 10**40
     huge = [(x * big + 3 * y * big + 17, 2 * x * big - y * big + 11) for x, y in small]
     fan_small, fan_huge = secondary_fan(PointConfiguration(small)), secondary_fan(PointConfiguration(huge))
-    assert {c.triangulation.triangles for c in fan_small.maximal_cones} == {c.triangulation.triangles for c in fan_huge.maximal_cones}
+    assert {c.triangulation.triangles for c in fan_small.fan_cones} == {c.triangulation.triangles for c in fan_huge.fan_cones}
     assert len(fan_small.rays) == len(fan_huge.rays)
     assert check_normal_fan(fan_huge).ok
 
@@ -100,13 +101,13 @@ def test_python_double_description_agrees_with_cdd():
     for _ in range(4):
         config = random_configuration(rng, 7, 5)
         fan = secondary_fan(config)
-        for c in fan.maximal_cones:
+        for c in fan.fan_cones:
             ours = quotient_cone(config, c.triangulation, "python")
             theirs = quotient_cone(config, c.triangulation, "cdd")
             assert sorted(ours.rays) == sorted(theirs.rays)
             assert sorted(f[1] for f in ours.facets) == sorted(f[1] for f in theirs.facets)
-        assert [c.triangulation for c in secondary_fan(config, method="cdd").maximal_cones] == [
-            c.triangulation for c in fan.maximal_cones
+        assert [c.triangulation for c in secondary_fan(config, method="cdd").fan_cones] == [
+            c.triangulation for c in fan.fan_cones
         ]
 
 
@@ -115,8 +116,9 @@ def test_cones_of_the_fan_are_the_exact_cones_of_their_triangulations():
     fan = secondary_fan(config)
     polytope = SecondaryPolytope(fan)
     assert polytope.dim == config.num_points - 3
-    for index, c in enumerate(fan.maximal_cones[:5]):
-        cone = fan.cone(index)
+    for index, c in enumerate(fan.fan_cones[:5]):
+        cone = fan.maximal_cones[index]
+        assert cone == Cone.from_rays([fan.rays[i] for i in c.ray_indices], fan.lineality) == c.cone
         assert cone.is_full_dimensional and len(cone.lineality) == 3
         assert polytope.normal_cone(index) == cone
         for wall in c.triangulation.walls():
@@ -126,12 +128,12 @@ def test_cones_of_the_fan_are_the_exact_cones_of_their_triangulations():
             assert all(sum(a * b for a, b in zip(dense, r)) >= 0 for r in cone.rays)
     # GKZ vectors: normalised volume, summing to 3 * (twice the hull area) for every one
     assert {sum(v) for v in polytope.vertices} == {3 * 16}
-    assert len(polytope.edges()) == sum(len(c.facets) for c in fan.maximal_cones) // 2
+    assert len(polytope.edges()) == sum(len(c.facets) for c in fan.fan_cones) // 2
 
 
 def test_gkz_vectors_of_rational_points_are_exact():
     fan = secondary_fan(PointConfiguration([("0", "0"), ("1/2", "0"), ("0", "1/3"), ("1/2", "1/3")]))
-    gkz = sorted(tuple(str(x) for x in c.gkz_vector()) for c in fan.maximal_cones)
+    gkz = sorted(tuple(str(x) for x in c.triangulation.gkz_vector()) for c in fan.fan_cones)
     assert gkz == [("1/3", "1/6", "1/6", "1/3"), ("1/6", "1/3", "1/3", "1/6")]
 
 

@@ -8,7 +8,6 @@ for all configurations, as it takes seconds to start).  Under CI a missing peer 
 
 from __future__ import annotations
 
-import json
 import random
 from fractions import Fraction
 import subprocess
@@ -16,7 +15,9 @@ import subprocess
 import pytest
 
 from hyperfan.planar.fan import secondary_fan
-from hyperfan.planar.formats import cone_sets_modulo, fan_to_polymake, read_gfan_fan, read_topcom_triangulations
+from hyperfan.io import parse_fan
+from hyperfan.planar.formats import read_topcom_triangulations
+from hyperfan.polyhedra.fan import Fan
 from hyperfan.planar.points import PointConfiguration
 
 pytestmark = pytest.mark.peer
@@ -53,7 +54,7 @@ def test_topcom_regular_triangulations(topcom):
     for config in [*CONFIGURATIONS, MOTHER]:
         fan = secondary_fan(config)
         theirs = read_topcom_triangulations(run([topcom, "--regular"], topcom_input(config)))
-        assert len(theirs) == len(set(theirs)) and set(theirs) == {c.triangulation.triangles for c in fan.maximal_cones}
+        assert len(theirs) == len(set(theirs)) and set(theirs) == {c.triangulation.triangles for c in fan.fan_cones}
 
 
 def test_topcom_counts_the_mother_of_all_examples(topcom):
@@ -66,9 +67,8 @@ def test_gfan_secondary_fan(gfan):
     for config in [*CONFIGURATIONS, MOTHER]:
         fan = secondary_fan(config)
         text = run([gfan, "_secondaryfan"], "{" + ",".join(f"(1,{x},{y})" for x, y in config.coordinates) + "}\n")
-        rays, _lineality, cones = read_gfan_fan(text)
-        assert rays == fan.rays
-        assert cone_sets_modulo(rays, cones, fan.lineality) == fan.cone_sets()
+        theirs = parse_fan(text)
+        assert theirs.rays == fan.rays and theirs == fan
 
 
 def test_gfan_cannot_read_huge_coordinates_hyperfan_can(gfan):
@@ -82,8 +82,7 @@ def test_gfan_cannot_read_huge_coordinates_hyperfan_can(gfan):
     fan = secondary_fan(config)
     assert fan.num_regular > 0
     if result.returncode == 0:  # a future gfan that copes must agree
-        rays, _, cones = read_gfan_fan(result.stdout)
-        assert cone_sets_modulo(rays, cones, fan.lineality) == fan.cone_sets()
+        assert parse_fan(result.stdout) == fan
 
 
 def test_polymake_secondary_fan_and_our_polymake_files(polymake, tmp_path):
@@ -95,7 +94,7 @@ def test_polymake_secondary_fan_and_our_polymake_files(polymake, tmp_path):
         lines.append(f"my $f{k} = secondary_fan(new polytope::PointConfiguration(POINTS=>[{points}]));")
         lines.append(f'print "BEGIN {k}\\n", $f{k}->RAYS, "CONES\\n", $f{k}->MAXIMAL_CONES, "END\\n";')
         path = tmp_path / f"ours{k}.json"
-        path.write_text(json.dumps(fan_to_polymake(secondary_fan(config))))
+        secondary_fan(config).write(path, format="polymake")
         files.append(path)
         lines.append(f'my $g{k} = load_data("{path}"); print "LOADED {k} ", $g{k}->N_MAXIMAL_CONES, " ", $g{k}->F_VECTOR, "\\n";')
     script = tmp_path / "check.pl"
@@ -107,6 +106,6 @@ def test_polymake_secondary_fan_and_our_polymake_files(polymake, tmp_path):
         ray_text, cone_text = block.split("CONES\n")
         rays = [tuple(Fraction(x) for x in line.split()) for line in ray_text.splitlines() if line.strip()]
         cones = [tuple(int(x) for x in line.strip("{} ").split()) for line in cone_text.splitlines() if line.strip()]
-        assert cone_sets_modulo(rays, cones, fan.lineality) == fan.cone_sets()
+        assert Fan(rays, cones, fan.lineality) == fan
         loaded = output.split(f"LOADED {k} ")[1].splitlines()[0].split()
         assert [int(x) for x in loaded] == [len(fan.maximal_cones), *fan.f_vector]

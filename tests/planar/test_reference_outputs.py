@@ -10,22 +10,14 @@ inside each peer cone give, by hyperfan's exact lower hull, the triangulation of
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import pytest
 
-from hyperfan.numbers import primitive_integer_vector
-from hyperfan.numbers.linalg import project_orthogonally
 from hyperfan.planar.fan import secondary_fan
-from hyperfan.planar.formats import (
-    cone_sets_modulo,
-    fan_to_gfan,
-    read_gfan_fan,
-    read_points,
-    read_polymake_fan,
-    read_topcom_triangulations,
-)
+from hyperfan.io import parse_fan, read_fan, to_text
+from hyperfan.planar.formats import read_points, read_topcom_triangulations
+from hyperfan.polyhedra.fan import Fan
 from hyperfan.planar.lower_hull import regular_triangulation
 from hyperfan.planar.secondary_polytope import check_normal_fan
 
@@ -80,26 +72,29 @@ def test_counts_and_normal_fan(name):
 def test_gfan_fan(name):
     fan = fan_of(name)
     text = (PEERS / f"{name}.gfan.txt").read_text()
-    rays, lineality, cones = read_gfan_fan(text)
-    assert cone_sets_modulo(rays, cones, fan.lineality) == fan.cone_sets()
+    theirs = parse_fan(text)
+    # read as a fan, the rays are projected onto the complement of the lineality space
+    assert theirs == fan and theirs.cone_sets() == fan.cone_sets() and theirs.lineality == fan.lineality
     # gfan prints the same representatives (orthogonal to the lineality space), sorted
-    assert rays == fan.rays
-    assert cone_sets_modulo(rays, cones, lineality) == fan.cone_sets()
+    assert theirs.rays == fan.rays
     f_vector = next(line for line in text.split("F_VECTOR\n")[1].splitlines() if line.strip())
     assert f_vector.split() == [str(x) for x in (1, *fan.f_vector)]
-    ours = fan_to_gfan(fan)
-    assert read_gfan_fan(ours) == (rays, lineality, sorted(cones))
+    ours = to_text(fan, "gfan")
+    again = parse_fan(ours)
+    assert again == theirs and again.rays == theirs.rays and again.cone_rays == fan.cone_rays and again.support == "complete"
+    support_line, rest = ours.split("\n", 1)
+    assert support_line == '# support: "complete"'
     if name == "ngon5":
-        assert ours == text  # even the cone order agrees here
+        assert rest == text  # even the cone order agrees here
 
 
 @pytest.mark.parametrize("name", with_reference("polymake.poly"))
 def test_polymake_fan(name):
     fan = fan_of(name)
-    rays, lineality, cones = read_polymake_fan(json.loads((PEERS / f"{name}.polymake.poly").read_text()))
-    assert cone_sets_modulo(rays, cones, fan.lineality) == fan.cone_sets()
-    negated = [tuple(-x for x in r) for r in rays]
-    assert cone_sets_modulo(negated, cones, fan.lineality) != fan.cone_sets()
+    theirs = read_fan(PEERS / f"{name}.polymake.poly")
+    assert theirs == fan and theirs.source_format == "polymake"
+    negated = Fan([tuple(-x for x in r) for r in theirs.rays], theirs.cone_rays, theirs.lineality)
+    assert negated.cone_sets() != fan.cone_sets()
 
 
 @pytest.mark.parametrize("name", with_reference("topcom_regular_triangs.txt"))
@@ -107,7 +102,7 @@ def test_topcom_triangulations(name):
     fan = fan_of(name)
     topcom = read_topcom_triangulations((PEERS / f"{name}.topcom_regular_triangs.txt").read_text())
     assert len(topcom) == len(set(topcom)) == fan.num_regular
-    assert set(topcom) == {c.triangulation.triangles for c in fan.maximal_cones}
+    assert set(topcom) == {c.triangulation.triangles for c in fan.fan_cones}
 
 
 @pytest.mark.parametrize("name", with_reference("gfan.txt"))
@@ -115,12 +110,9 @@ def test_heights_inside_peer_cones_give_their_lower_hull_triangulation(name):
     """The sign convention, proved by heights: the sum of a peer cone's rays (an interior
     point) lifts to the triangulation hyperfan assigns to that cone, for gfan and polymake."""
     fan = fan_of(name)
-    triangulation_of = {frozenset(fan.rays[i] for i in c.ray_indices): c.triangulation for c in fan.maximal_cones}
-    for rays, cones in (
-        read_gfan_fan((PEERS / f"{name}.gfan.txt").read_text())[::2],
-        read_polymake_fan(json.loads((PEERS / f"{name}.polymake.poly").read_text()))[::2],
-    ):
-        projected = project_orthogonally([primitive_integer_vector(r) for r in rays], fan.lineality)
-        for cone in cones:
-            interior = [sum(col) for col in zip(*(rays[i] for i in cone))]
-            assert regular_triangulation(fan.config, interior) == triangulation_of[frozenset(projected[i] for i in cone)]
+    triangulation_of = {frozenset(fan.rays[i] for i in c.ray_indices): c.triangulation for c in fan.fan_cones}
+    for path in (PEERS / f"{name}.gfan.txt", PEERS / f"{name}.polymake.poly"):
+        theirs = read_fan(path)
+        for cone in theirs.cone_rays:
+            interior = [sum(col) for col in zip(*(theirs.rays[i] for i in cone))]
+            assert regular_triangulation(fan.config, interior) == triangulation_of[frozenset(theirs.rays[i] for i in cone)]

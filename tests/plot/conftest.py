@@ -8,7 +8,7 @@ import pytest
 from optional_packages import require_module
 
 import hyperfan
-from hyperfan.plot.fan_geometry import FanData
+from hyperfan.plot.fan_geometry import FanSection
 from hyperfan.surface import library
 
 
@@ -42,7 +42,7 @@ def perturbed_torus_lengths():
 
 @pytest.fixture(scope="session")
 def fans():
-    """FanData of the surfaces the pictures are tested on."""
+    """FanSection of the surfaces the pictures are tested on."""
     surfaces = {
         "sphere": library.thrice_punctured_sphere(),
         "torus": library.hexagonal_torus(),
@@ -51,4 +51,4 @@ def fans():
         "square_torus": library.square_torus(),
         "sphere5": library.sphere(5),
     }
-    return {name: FanData.from_fan(hyperfan.secondary_fan(s)) for name, s in surfaces.items()}
+    return {name: FanSection(hyperfan.secondary_fan(s)) for name, s in surfaces.items()}

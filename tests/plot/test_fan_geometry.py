@@ -9,8 +9,8 @@ import pytest
 
 import hyperfan
 from hyperfan.errors import FormatError
-from hyperfan.plot.fan_geometry import FanData, cone_letters, face_projection, greedy_colouring, simplex_point
-from hyperfan.secondary.fan_file import write_fan
+from hyperfan.plot.fan_geometry import FanSection, cone_letters, face_projection, greedy_colouring, simplex_point
+from hyperfan.polyhedra.fan import Fan
 from hyperfan.surface import library
 
 
@@ -67,14 +67,12 @@ def test_names_and_points():
 
 def test_reads_the_fan_file(tmp_path):
     fan = hyperfan.secondary_fan(library.thrice_punctured_sphere())
-    write_fan(fan, tmp_path / "fan.json")
-    data = FanData.read(tmp_path / "fan.json")
+    fan.write(tmp_path / "fan.json")
+    data = FanSection.coerce(tmp_path / "fan.json")
     assert data.ambient_dim == 3 and len(data.cones) == 4 and data.f_vector == (6, 9, 4)
     assert data.triangulation_text(0).startswith("(")
     (tmp_path / "not.json").write_text(json.dumps({"triangulation": "(0,1,2)(~0,~2,~1)"}))
     with pytest.raises(FormatError):
-        FanData.read(tmp_path / "not.json")
-    minimal = {"format": "hyperfan-fan/1", "ambient_dim": 3, "rays": [[0, 1, 1], [1, 0, 1], [1, 1, 0]],
-               "maximal_cones": [[0, 1, 2]]}
-    only_cones = FanData(minimal)  # files without per-cone facets still give polygons (by angle)
+        FanSection.coerce(tmp_path / "not.json")
+    only_cones = FanSection(Fan([[0, 1, 1], [1, 0, 1], [1, 1, 0]], [[0, 1, 2]]))  # a plain fan: polygons all the same
     assert only_cones.section_polygons()[0].area == Fraction(1, 4)

@@ -32,8 +32,8 @@ def test_import_hyperfan_without_plotting_libraries():
         import hyperfan, hyperfan.cli.main, hyperfan.plot, hyperfan.plot.fan_geometry, hyperfan.plot.surface_layout
         import hyperfan.plot.fan_pictures, hyperfan.plot.surface_pictures, hyperfan.plot.fan3d
         fan = hyperfan.secondary_fan(hyperfan.library.thrice_punctured_sphere())
-        from hyperfan.plot.fan_geometry import FanData
-        assert sum(p.area for p in FanData.from_fan(fan).section_polygons()) == 1
+        from hyperfan.plot.fan_geometry import FanSection
+        assert sum(p.area for p in FanSection(fan).section_polygons()) == 1
         assert not any(m.split(".")[0] in ("matplotlib", "plotly") for m in sys.modules)
         print("ok")
         """
@@ -53,9 +53,8 @@ def test_cli_says_how_to_install_the_extra(tmp_path):
     result = _run(
         f"""
         from hyperfan.cli.main import main
-        from hyperfan.secondary.fan_file import write_fan
         import hyperfan
-        write_fan(hyperfan.secondary_fan(hyperfan.library.thrice_punctured_sphere()), {str(tmp_path / 'fan.json')!r})
+        hyperfan.secondary_fan(hyperfan.library.thrice_punctured_sphere()).write({str(tmp_path / 'fan.json')!r})
         codes = [main(["plot", {str(tmp_path / 'fan.json')!r}, "-o", {str(tmp_path / 'fan.png')!r}]),
                  main(["draw", "examples/hexagonal_torus.json", "-o", {str(tmp_path / 'tri.png')!r}])]
         print(codes)

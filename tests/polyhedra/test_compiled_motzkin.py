@@ -100,9 +100,9 @@ def test_fans_with_and_without_the_compiled_path_agree(compiled, monkeypatch, su
     monkeypatch.setattr(dd, "_COMPILED", None)
     slow = secondary_fan(surface)
     assert fast.rays == slow.rays
-    assert [c.ray_indices for c in fast.maximal_cones] == [c.ray_indices for c in slow.maximal_cones]
-    assert [[(f.rays, f.weakly_delaunay, f.flip_sequence) for f in c.facets] for c in fast.maximal_cones] == [
-        [(f.rays, f.weakly_delaunay, f.flip_sequence) for f in c.facets] for c in slow.maximal_cones
+    assert [c.ray_indices for c in fast.fan_cones] == [c.ray_indices for c in slow.fan_cones]
+    assert [[(f.rays, f.weakly_delaunay, f.flip_sequence) for f in c.facets] for c in fast.fan_cones] == [
+        [(f.rays, f.weakly_delaunay, f.flip_sequence) for f in c.facets] for c in slow.fan_cones
     ]
 
 

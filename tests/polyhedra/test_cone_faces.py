@@ -80,7 +80,7 @@ def test_fan_faces_of_a_surface_fan_against_brute_force(punctures):
     from hyperfan.surface.library import sphere
 
     fan = secondary_fan(sphere(punctures))
-    cones = [(c.ray_indices, fan.rays, [f.rays for f in c.facets]) for c in fan.maximal_cones]
+    cones = [(c.ray_indices, fan.rays, [f.rays for f in c.facets]) for c in fan.fan_cones]
     expected = brute_force_faces(cones)
     counted = fan.f_vector  # first, so counted level by level without the dictionary of faces
     assert "faces" not in fan.__dict__

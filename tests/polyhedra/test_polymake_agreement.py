@@ -10,7 +10,7 @@ import pytest
 
 from hyperfan.polyhedra.examples import mother_of_all_examples as mother
 from hyperfan.polyhedra.fan import Fan
-from hyperfan.polyhedra.fan_formats import read_fan, write_fan
+from hyperfan.io import read_fan, write_fan
 from hyperfan.polyhedra.polytopal import polytopality
 from hyperfan.polyhedra.verify import verify
 
@@ -70,5 +70,5 @@ def test_polymake_agrees(polymake, tmp_path, surface_fans):
             assert verify(fan, "orthant").is_valid
             assert answers[(name, "PSEUDO_REGULAR")] == str(int(polytopality(fan).polytopal)), name
     own = read_fan(tmp_path / "own.poly")
-    assert own.format == "polymake" and own.support is None
-    assert own.fan == Fan([(1, 0, 0), (0, 1, 0), (-1, -1, 0)], [[0, 1], [1, 2], [2, 0]], lineality=[(0, 0, 1)])
+    assert own.source_format == "polymake" and own.support is None
+    assert own == Fan([(1, 0, 0), (0, 1, 0), (-1, -1, 0)], [[0, 1], [1, 2], [2, 0]], lineality=[(0, 0, 1)])

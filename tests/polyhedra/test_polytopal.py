@@ -12,7 +12,7 @@ import pytest
 from hyperfan.errors import CertificateError
 from hyperfan.polyhedra.examples import mother_of_all_examples as mother
 from hyperfan.polyhedra.fan import Fan
-from hyperfan.polyhedra.fan_formats import read_fan
+from hyperfan.io import read_fan
 from hyperfan.polyhedra.polytopal import check_certificate, polytopality
 
 PEERS = Path(__file__).resolve().parents[3] / "shared" / "peers" / "planar"
@@ -108,7 +108,7 @@ def test_every_random_surface_fan_is_polytopal_with_a_checked_certificate(surfac
 
 @pytest.mark.parametrize("name", ["ngon6", "pent1", "rand7_s7"])
 def test_planar_secondary_fans_are_polytopal(name):
-    fan = read_fan(PEERS / f"{name}.gfan.txt").fan
+    fan = read_fan(PEERS / f"{name}.gfan.txt")
     result = polytopality(fan)
     assert result.polytopal
     assert check_certificate(fan, roundtrip(result.certificate_data()), exhaustive=True).startswith("polytopal")
@@ -116,7 +116,7 @@ def test_planar_secondary_fans_are_polytopal(name):
 
 @pytest.mark.slow
 def test_the_1494_cone_fan_is_polytopal(sphere6_fan_file):
-    fan = read_fan(sphere6_fan_file).fan
+    fan = read_fan(sphere6_fan_file)
     result = polytopality(fan)
     assert result.polytopal
     assert check_certificate(fan, roundtrip(result.certificate_data())).startswith("polytopal")

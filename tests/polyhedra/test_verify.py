@@ -10,7 +10,7 @@ import pytest
 
 from hyperfan.polyhedra.cone import Cone
 from hyperfan.polyhedra.fan import Fan
-from hyperfan.polyhedra.fan_formats import read_fan
+from hyperfan.io import read_fan
 from hyperfan.polyhedra.verify import DUPLICATE, GAP, IMPROPER, LINEALITY, NOT_MAXIMAL, OUTSIDE, OVERLAP, verify
 
 SQUARE_RAYS = [(1, 0), (0, 1), (-1, 0), (0, -1), (1, 1)]
@@ -136,7 +136,7 @@ def test_a_fan_with_lineality_space_and_a_given_cone_as_support():
 @pytest.mark.parametrize("name", ["ngon6", "pent1", "rand7_s7", "grid3x3"])
 def test_planar_secondary_fans_of_the_peers_are_complete(name):
     for suffix in ("gfan.txt", "polymake.poly"):
-        fan = read_fan(PEERS / f"{name}.{suffix}").fan
+        fan = read_fan(PEERS / f"{name}.{suffix}")
         assert verify(fan, "complete").is_valid
         assert fan.lineality_dim == 3 and fan.is_complete
 
@@ -162,7 +162,7 @@ def test_dropping_any_one_cone_of_a_surface_fan_is_caught(surface_fans):
 def test_the_1494_cone_fan_verifies_in_seconds(sphere6_fan_file):
     data = json.loads(sphere6_fan_file.read_text())
     started = time.process_time()
-    fan = read_fan(sphere6_fan_file).fan
+    fan = read_fan(sphere6_fan_file)
     report = verify(fan, "orthant")
     seconds = time.process_time() - started
     assert report.is_valid and len(fan) == 1494 == len(data["maximal_cones"])

@@ -16,7 +16,7 @@ import pytest
 
 from hyperfan.errors import FormatError, InputError
 from hyperfan.secondary.checkpoint import read_state, stream_path_of
-from hyperfan.secondary.fan_stream import fan_from_stream, read_stream, stream_summary
+from hyperfan.io.stream import fan_from_stream, read_stream, stream_summary
 from hyperfan.secondary.parallel import run_reverse_search
 from hyperfan.secondary.traversal import secondary_fan
 from hyperfan.surface import library
@@ -111,7 +111,7 @@ def test_resuming_needs_a_checkpoint_of_the_same_surface(tmp_path):
     with pytest.raises(InputError, match="another surface"):
         run_reverse_search(library.square_torus(), checkpoint=tmp_path / "c", resume=True)
     again = run_reverse_search(checkpoint=tmp_path / "c", resume=True)  # a finished run: nothing to do
-    assert again.tasks == 0 and len(again.fan.maximal_cones) == 47
+    assert again.tasks == 0 and len(again.fan.fan_cones) == 47
 
 
 def test_stream_file_reads_back_and_detects_an_incomplete_file(tmp_path):

@@ -8,9 +8,8 @@ from pathlib import Path
 import pytest
 
 from hyperfan.cli.main import main
-from hyperfan.secondary.fan_file import read_fan_data
-from hyperfan.secondary.fan_stream import fan_from_stream
-from hyperfan.secondary.symmetry import expand_orbits
+from hyperfan.io import read_fan
+from hyperfan.io.stream import fan_from_stream
 from hyperfan.secondary.traversal import secondary_fan
 from hyperfan.surface.formats import read_surface
 
@@ -40,8 +39,8 @@ def test_every_way_gives_the_same_summary(options, tmp_path, capsys):
     assert main(["fan", TETRAHEDRON, "--quiet", "-o", str(tmp_path / "fan.json"), *options]) == 0
     summary = _summary(capsys.readouterr().out)
     assert summary["maximal cones"] == "47" and summary["f-vector"] == "42 132 138 47"
-    data = read_fan_data(tmp_path / "fan.json")
-    assert len(data["maximal_cones"]) == 47
+    data = json.loads((tmp_path / "fan.json").read_text())
+    assert len(data["maximal_cones"]) == 47 and read_fan(tmp_path / "fan.json") == secondary_fan(read_surface(TETRAHEDRON))
     if "--symmetry" in options:
         assert summary["isometries"].startswith("24 (12 orientation-reversing)")
 
@@ -82,7 +81,7 @@ def test_orbit_representatives(tmp_path, capsys):
     assert main(["fan", TETRAHEDRON, "--quiet", "--symmetry", "--orbits", "-o", str(out)]) == 0
     data = json.loads(out.read_text())
     assert data["format"] == "hyperfan-fan-orbits/1" and len(data["representatives"]) == 5
-    assert expand_orbits(data).cone_sets() == secondary_fan(read_surface(TETRAHEDRON)).cone_sets()
+    assert read_fan(out) == secondary_fan(read_surface(TETRAHEDRON))
 
 
 @pytest.mark.parametrize(

@@ -5,15 +5,10 @@ from __future__ import annotations
 import pytest
 
 from hyperfan.errors import InternalError
-from hyperfan.secondary.reverse_search import (
-    ConeRecord,
-    assemble_fan,
-    explore,
-    parent_facet,
-    records_of_fan,
-    reverse_search_fan,
-    root_of,
-)
+from hyperfan.secondary.assembly import assemble_fan
+from hyperfan.secondary.parent_rule import parent_facet
+from hyperfan.secondary.records import ConeRecord, records_of_fan
+from hyperfan.secondary.reverse_search import explore, reverse_search_fan, root_of
 from hyperfan.secondary.traversal import secondary_fan
 from hyperfan.surface import library
 from hyperfan.surface.formats import read_surface
@@ -56,9 +51,9 @@ def test_parent_pointers_form_a_tree_rooted_at_the_first_cone(name):
     surface = STANDARD[name]()
     fan = secondary_fan(surface)
     root, q = root_of(surface)
-    root_index = next(i for i, c in enumerate(fan.maximal_cones) if c.cone == root.cone)
+    root_index = next(i for i, c in enumerate(fan.fan_cones) if c.cone == root.cone)
     parent = {}
-    for index, c in enumerate(fan.maximal_cones):
+    for index, c in enumerate(fan.fan_cones):
         i = parent_facet(c.cone, q)
         if index == root_index:
             assert i is None

@@ -6,20 +6,16 @@ import json
 
 import pytest
 
-from hyperfan.secondary.symmetry import (
-    act,
-    brute_force_isometries,
-    epstein_penner_decomposition,
-    expand_orbits,
-    isometry_group,
-    orbits_to_data,
-    rename_punctures,
-    symmetric_fan,
-)
+from hyperfan.io import parse_fan
+from hyperfan.io.orbits import fan_from_orbits, orbits_to_data
+from hyperfan.secondary.isometries import act, epstein_penner_decomposition, isometry_group, rename_punctures
+from hyperfan.secondary.orbits import symmetric_fan
 from hyperfan.secondary.traversal import secondary_fan
 from hyperfan.secondary.triangulation_cone import TriangulationCone
 from hyperfan.surface import library
 from hyperfan.surface.formats import read_surface
+
+from .brute_force_isometries import brute_force_isometries
 
 # name -> (surface, isometries, orientation-reversing ones, permutations of the punctures)
 STANDARD = {
@@ -71,7 +67,7 @@ def test_every_permutation_maps_the_fan_to_itself_and_moves_triangulations(name)
     group = isometry_group(surface)
     for sigma in group.permutations:
         assert {frozenset(act(sigma, r) for r in c) for c in cones} == cones
-    for c in fan.maximal_cones[:: max(1, len(fan.maximal_cones) // 5)]:
+    for c in fan.fan_cones[:: max(1, len(fan.maximal_cones) // 5)]:
         for sigma in group.generators():
             moved = TriangulationCone(rename_punctures(c.triangulation, sigma)).cone
             assert set(moved.rays) == {act(sigma, r) for r in c.cone.rays}
@@ -81,19 +77,24 @@ def test_every_permutation_maps_the_fan_to_itself_and_moves_triangulations(name)
 def test_the_orbit_traversal_gives_the_plain_fan(name):
     surface = library.random_surface(1, 3, seed=1) if name == "random" else STANDARD[name][0]()
     plain = secondary_fan(surface)
-    result = symmetric_fan(surface)
-    assert result.fan.cone_sets() == plain.cone_sets()
-    assert result.fan.f_vector == plain.f_vector
-    assert sum(size for _, size in result.representatives) == len(plain.maximal_cones)
-    assert result.crossings == len(result.representatives) - 1
+    fan = symmetric_fan(surface)
+    assert fan == plain and fan.cone_sets() == plain.cone_sets() and fan.rays == plain.rays
+    assert fan.f_vector == plain.f_vector
+    assert sum(size for _, size in fan.orbits.representatives) == len(plain.maximal_cones)
+    assert fan.orbits.crossings == len(fan.orbits.representatives) - 1
 
 
 def test_orbit_representatives_expand_to_the_full_fan():
     surface = library.sphere(5)
-    result = symmetric_fan(surface)
-    data = json.loads(json.dumps(orbits_to_data(result)))
+    fan = symmetric_fan(surface)
+    data = json.loads(json.dumps(orbits_to_data(fan)))
     assert data["group"]["acting_order"] == 12 and len(data["representatives"]) == 36
-    assert expand_orbits(data).cone_sets() == secondary_fan(surface).cone_sets()
+    plain = secondary_fan(surface)
+    assert fan_from_orbits(data).cone_sets() == plain.cone_sets()
+    back = parse_fan(json.dumps(data))
+    assert back == plain and back.source_format == "orbits" and back.orbits.permutations == fan.orbits.permutations
+    for c in back.fan_cones[::7]:  # each member's triangulation (the representative's, moved) is Delaunay on it
+        assert TriangulationCone(c.triangulation).cone == c.cone
 
 
 @pytest.mark.parametrize("name", [n for n in STANDARD if "6 punctures" not in n])

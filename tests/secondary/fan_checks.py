@@ -66,7 +66,7 @@ def normalised(ray: Sequence) -> tuple[Fraction, ...]:
 
 def normalised_cone_sets(fan) -> set[frozenset[tuple[Fraction, ...]]]:
     """The maximal cones of a hyperfan fan as sets of normalised rays."""
-    return {frozenset(normalised(fan.rays[i]) for i in c.ray_indices) for c in fan.maximal_cones}
+    return {frozenset(normalised(fan.rays[i]) for i in c.ray_indices) for c in fan.fan_cones}
 
 
 def facet_ray_sets(rays: Sequence[IntVector], normals: Iterable[Sequence[int]]) -> list[frozenset[int]]:
@@ -107,7 +107,7 @@ def section_volume(rays: Sequence[IntVector], facets: list[frozenset[int]]) -> F
 def orthant_volume(fan) -> Fraction:
     """Sum of the section volumes of all maximal cones; 1 for a fan with support the orthant."""
     total = Fraction(0)
-    for c in fan.maximal_cones:
+    for c in fan.fan_cones:
         rays = [fan.rays[i] for i in c.ray_indices]
         total += section_volume(rays, facet_ray_sets(rays, [f.normal for f in c.facets]))
     return total
@@ -121,7 +121,7 @@ def check_fan_structure(fan) -> None:
     (no neighbour) or shared by exactly two maximal cones, which name each other.
     """
     n = fan.ambient_dim
-    assert fan.rays == sorted(fan.rays)
+    assert list(fan.rays) == sorted(fan.rays)
     assert len(set(fan.rays)) == len(fan.rays)
     for r in fan.rays:
         assert len(r) == n and all(isinstance(x, int) and x >= 0 for x in r) and any(r)
@@ -130,7 +130,7 @@ def check_fan_structure(fan) -> None:
             g = _gcd(g, x)
         assert g == 1, f"ray {r} is not primitive"
     owners: dict[frozenset[int], list[int]] = {}
-    for index, c in enumerate(fan.maximal_cones):
+    for index, c in enumerate(fan.fan_cones):
         rays = [fan.rays[i] for i in c.ray_indices]
         assert rank(rays) == n, f"maximal cone {index} is not full-dimensional"
         for f in c.facets:
@@ -146,11 +146,11 @@ def check_fan_structure(fan) -> None:
     for facet, cones in owners.items():
         assert len(cones) == 2, f"interior facet {sorted(facet)} lies in {len(cones)} maximal cones"
         a, b = cones
-        assert [f.neighbour for f in fan.maximal_cones[a].facets if f.rays == facet] == [b]
-        assert [f.neighbour for f in fan.maximal_cones[b].facets if f.rays == facet] == [a]
+        assert [f.neighbour for f in fan.fan_cones[a].facets if f.rays == facet] == [b]
+        assert [f.neighbour for f in fan.fan_cones[b].facets if f.rays == facet] == [a]
     assert owners.keys() == fan.interior_facets().keys()
     assert all(sorted(v) == sorted(owners[k]) for k, v in fan.interior_facets().items())
-    boundary = {f.rays for c in fan.maximal_cones for f in c.facets if f.in_boundary}
+    boundary = {f.rays for c in fan.fan_cones for f in c.facets if f.in_boundary}
     assert set(fan.boundary_facets()) == boundary
 
 

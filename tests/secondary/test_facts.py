@@ -78,7 +78,7 @@ def all_triangulation_classes(t) -> set[tuple]:
 
 def central_cone(fan):
     """The maximal cones that have no facet in the orthant's boundary."""
-    return [c for c in fan.maximal_cones if not any(f.in_boundary for f in c.facets)]
+    return [c for c in fan.fan_cones if not any(f.in_boundary for f in c.facets)]
 
 
 # -- the thrice-punctured sphere (thesis 5.1) ------------------------------------------------
@@ -111,7 +111,7 @@ def test_thrice_punctured_sphere_has_exactly_four_triangulations():
     classes = all_triangulation_classes(t)
     assert len(classes) == 4
     fan = secondary_fan(t)
-    assert {combinatorial_class(c.triangulation) for c in fan.maximal_cones} == classes
+    assert {combinatorial_class(c.triangulation) for c in fan.fan_cones} == classes
 
 
 def test_thrice_punctured_sphere_outer_cones_are_two_cones_with_loop_at_the_big_puncture():
@@ -119,7 +119,7 @@ def test_thrice_punctured_sphere_outer_cones_are_two_cones_with_loop_at_the_big_
     gives the two-cone triangulation (a loop at k, two self-folded edges), whose cone is the
     region where w_k is large, the one containing e_k."""
     fan = secondary_fan(library.thrice_punctured_sphere(["1/7", "9", "2"]))
-    for c in fan.maximal_cones:
+    for c in fan.fan_cones:
         t = c.triangulation
         rays = {fan.rays[i] for i in c.ray_indices}
         loops = [e for e in range(3) if t.tail(e) == t.head(e) and not t.is_self_folded(e)]
@@ -141,7 +141,7 @@ def test_thrice_punctured_sphere_central_facets_need_one_flip_each():
     assert sorted(f.weakly_delaunay for f in central.facets) == [(0,), (1,), (2,)]
     for f in central.facets:
         flipped = central.triangulation.flip(f.weakly_delaunay[0])
-        assert triangulation_cone(flipped).cone == fan.maximal_cones[f.neighbour].cone
+        assert triangulation_cone(flipped).cone == fan.fan_cones[f.neighbour].cone
 
 
 # -- the hexagonal torus (thesis 5.2) --------------------------------------------------------
@@ -193,7 +193,7 @@ def test_perturbed_hexagonal_torus_has_noncommuting_flips_and_trivial_edges():
     assert noncommuting
     for facet in noncommuting:
         orders_differ = False
-        for c in fan.maximal_cones:
+        for c in fan.fan_cones:
             t = c.triangulation
             for f in c.facets:
                 if f.rays != facet:
@@ -203,7 +203,7 @@ def test_perturbed_hexagonal_torus_has_noncommuting_flips_and_trivial_edges():
                         if e < g and {t.face(e), t.face(~e)} & {t.face(g), t.face(~g)}:
                             orders_differ |= t.flip(e).flip(g) != t.flip(g).flip(e)
         assert orders_differ, f"facet {sorted(facet)}"
-    with_trivial = [c for c in fan.maximal_cones if c.removed_edges]
+    with_trivial = [c for c in fan.fan_cones if c.removed_edges]
     assert with_trivial
     for c in with_trivial:
         for e in c.removed_edges:
@@ -229,7 +229,7 @@ def test_tetrahedron_has_47_cones(tetrahedron_fan):
 
 def test_tetrahedron_no_facet_needs_more_than_one_flip(tetrahedron_fan):
     assert tetrahedron_fan.facets_needing_several_flips() == []
-    for c in tetrahedron_fan.maximal_cones:
+    for c in tetrahedron_fan.fan_cones:
         for f in c.facets:
             if not f.in_boundary:
                 assert len(f.weakly_delaunay) == 1
@@ -239,7 +239,7 @@ def test_tetrahedron_central_cube(tetrahedron_fan):
     """Thesis 5.4: a cube in the centre (8 rays, 6 facets), the initial triangulation's cone,
     each of its six sides corresponding to one of the six edges."""
     t = library.tetrahedron()
-    (central,) = [c for c in tetrahedron_fan.maximal_cones if c.cone.contains((1, 1, 1, 1))]
+    (central,) = [c for c in tetrahedron_fan.fan_cones if c.cone.contains((1, 1, 1, 1))]
     assert central.cone == triangulation_cone(t).cone
     assert len(central.ray_indices) == 8 and len(central.facets) == 6
     assert all(not f.in_boundary for f in central.facets)
@@ -268,7 +268,7 @@ def test_tetrahedron_fans_cover_the_orthant(tetrahedron_fan):
     random positive weights lie in a maximal cone whose triangulation is Delaunay there."""
     assert orthant_volume(tetrahedron_fan) == 1
     for w in random_positive_points(4, 30, seed=4):
-        having = [c for c in tetrahedron_fan.maximal_cones if c.cone.contains(w)]
+        having = [c for c in tetrahedron_fan.fan_cones if c.cone.contains(w)]
         assert having
         assert all(is_delaunay(c.triangulation, w) for c in having)
 
@@ -310,11 +310,11 @@ def test_square_torus_has_facets_needing_several_flips():
     assert orthant_volume(fan) == 1
     several = fan.facets_needing_several_flips()
     assert several
-    for c in fan.maximal_cones:
+    for c in fan.fan_cones:
         for f in c.facets:
             if f.rays in several:
                 assert len(f.weakly_delaunay) >= 2 or any(
-                    len(g.weakly_delaunay) >= 2 for g in fan.maximal_cones[f.neighbour].facets if g.rays == f.rays
+                    len(g.weakly_delaunay) >= 2 for g in fan.fan_cones[f.neighbour].facets if g.rays == f.rays
                 )
 
 
@@ -360,7 +360,7 @@ NAMED = {
 def test_every_interior_facet_lies_in_exactly_two_cones(name):
     fan = secondary_fan(NAMED[name]())
     counts: dict[frozenset[int], int] = {}
-    for c in fan.maximal_cones:
+    for c in fan.fan_cones:
         for f in c.facets:
             counts[f.rays] = counts.get(f.rays, 0) + 1
     for facet, count in counts.items():
@@ -386,9 +386,9 @@ def test_cross_every_facet_gives_the_identical_fan(name):
     surface = NAMED[name]()
     fast, checked = secondary_fan(surface), secondary_fan(surface, cross_every_facet=True)
     assert checked.rays == fast.rays
-    assert [c.ray_indices for c in checked.maximal_cones] == [c.ray_indices for c in fast.maximal_cones]
-    assert [[(f.rays, f.normal, f.neighbour, f.weakly_delaunay) for f in c.facets] for c in checked.maximal_cones] == [
-        [(f.rays, f.normal, f.neighbour, f.weakly_delaunay) for f in c.facets] for c in fast.maximal_cones
+    assert [c.ray_indices for c in checked.fan_cones] == [c.ray_indices for c in fast.fan_cones]
+    assert [[(f.rays, f.normal, f.neighbour, f.weakly_delaunay) for f in c.facets] for c in checked.fan_cones] == [
+        [(f.rays, f.normal, f.neighbour, f.weakly_delaunay) for f in c.facets] for c in fast.fan_cones
     ]
     assert checked.f_vector == fast.f_vector
 
@@ -399,7 +399,7 @@ def test_each_cone_is_the_cone_of_its_triangulation(name):
     removed edges (the Epstein-Penner cells) are exactly the edges weakly Delaunay on the whole
     cone; the triangulation is Delaunay at an interior point."""
     fan = secondary_fan(NAMED[name]())
-    for c in fan.maximal_cones:
+    for c in fan.fan_cones:
         assert triangulation_cone(c.triangulation).cone == c.cone
         assert {fan.rays[i] for i in c.ray_indices} == set(c.cone.rays)
         forms = edge_forms(c.triangulation)

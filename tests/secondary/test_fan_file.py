@@ -11,7 +11,8 @@ from fractions import Fraction
 import pytest
 
 from hyperfan.errors import FormatError
-from hyperfan.secondary.fan_file import FORMAT, fan_to_data, read_fan_data, surface_of, write_fan
+from hyperfan.io import read_fan, write_fan
+from hyperfan.io.fan_json import FORMAT, fan_to_data
 from hyperfan.secondary.traversal import secondary_fan
 from hyperfan.secondary.triangulation_cone import triangulation_cone
 from hyperfan.surface import library
@@ -36,8 +37,8 @@ def written(request, tmp_path_factory):
     fan = secondary_fan(surface)
     path = tmp_path_factory.mktemp("fans") / f"{request.param}.json"
     write_fan(fan, path, command="hyperfan fan test.json")
-    assert not path.with_name(path.name + ".tmp").exists()
-    return surface, fan, read_fan_data(path)
+    assert [p.name for p in path.parent.iterdir()] == [path.name]  # no temporary file left
+    return surface, fan, json.loads(path.read_text())
 
 
 def walk(value):
@@ -79,14 +80,14 @@ def test_required_keys_and_types(written):
 def test_file_agrees_with_the_fan(written):
     _, fan, data = written
     assert data == json.loads(json.dumps(fan_to_data(fan, command="hyperfan fan test.json")))
-    assert [tuple(r) for r in data["rays"]] == fan.rays
+    assert tuple(tuple(r) for r in data["rays"]) == fan.rays
     assert data["f_vector"] == list(fan.f_vector)
     assert {frozenset(tuple(data["rays"][i]) for i in c) for c in data["maximal_cones"]} == fan.cone_sets()
 
 
 def test_surface_reads_back(written):
     surface, _, data = written
-    back = surface_of(data)
+    back = from_data(data["surface"])
     assert back == surface
     assert back.punctures() == surface.punctures()
 
@@ -220,19 +221,29 @@ def test_a_removed_edge_is_recorded_somewhere():
         assert sizes.count(4) == len(c["removed_edges"])
 
 
-def test_read_fan_data_rejects_other_files(tmp_path):
+def test_read_fan_reads_back_the_same_fan_with_all_its_data(written, tmp_path):
+    _, fan, data = written
+    path = tmp_path / "again.json"
+    path.write_text(json.dumps(data))
+    back = read_fan(path)
+    assert type(back) is type(fan) and back == fan and back.rays == fan.rays and back.support == "orthant"
+    assert back.fan_cones == fan.fan_cones  # triangulations, removed edges, facets with flips
+    assert back.f_vector == fan.f_vector
+
+
+def test_read_fan_rejects_other_files(tmp_path):
     other = tmp_path / "other.json"
     other.write_text(json.dumps({"format": "something-else/1"}))
     with pytest.raises(FormatError, match="not a hyperfan fan file"):
-        read_fan_data(other)
+        read_fan(other)
     broken = tmp_path / "broken.json"
     broken.write_text('{"format": ')
     with pytest.raises(FormatError, match="malformed JSON"):
-        read_fan_data(broken)
+        read_fan(broken)
     with pytest.raises(FormatError, match="cannot read"):
-        read_fan_data(tmp_path / "missing.json")
+        read_fan(tmp_path / "missing.json")
     with pytest.raises(ValueError):  # FormatError is an input error, hence a ValueError
-        read_fan_data(other)
+        read_fan(other)
 
 
 def _gcd_all(values) -> int:

@@ -159,7 +159,7 @@ def test_full_fan_from_an_empty_cone():
     for _ in range(3):
         other, _ = random_flips(t, rng, 10)
         assert secondary_fan(other).cone_sets() == fan.cone_sets()
-    for c in fan.maximal_cones:  # and from each of the fan's own triangulations
+    for c in fan.fan_cones:  # and from each of the fan's own triangulations
         assert secondary_fan(c.triangulation).cone_sets() == fan.cone_sets()
 
 

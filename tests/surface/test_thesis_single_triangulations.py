@@ -95,7 +95,7 @@ def test_perturbed_hexagonal_torus_has_a_maximal_cone_with_a_trivial_inequality(
     ls = [1] * 9
     ls[side] = "6/5"
     fan = secondary_fan(hexagonal_torus(ls))
-    found = [c for c in fan.maximal_cones if c.removed_edges]
+    found = [c for c in fan.fan_cones if c.removed_edges]
     assert found
     for c in found:
         t = c.triangulation

@@ -12,7 +12,7 @@ import pytest
 from hyperfan.errors import FormatError
 from hyperfan.polyhedra.cone import Cone
 from hyperfan.polyhedra.fan import Fan
-from hyperfan.polyhedra.fan_formats import parse_fan, read_fan, to_gfan_text, to_hyperfan_text, to_polymake_text, write_fan
+from hyperfan.io import parse_fan, read_fan, to_text, write_fan
 
 PEERS = Path(__file__).resolve().parents[3] / "shared" / "peers" / "planar"
 P2 = Fan([(1, 0), (0, 1), (-1, -1)], [[0, 1], [1, 2], [2, 0]])
@@ -20,17 +20,17 @@ WITH_LINEALITY = Fan([(1, 0, 0), (0, 1, 0), (-1, -1, 0)], [[0, 1], [1, 2], [2, 0
 
 
 @pytest.mark.parametrize("fan", [P2, WITH_LINEALITY], ids=["P2", "lineality"])
-@pytest.mark.parametrize("writer", [to_gfan_text, to_polymake_text, to_hyperfan_text])
-def test_round_trips(fan, writer):
-    back = parse_fan(writer(fan))
-    assert back.fan == fan and back.fan.rays == fan.rays
+@pytest.mark.parametrize("fmt", ["gfan", "polymake", "hyperfan"])
+def test_round_trips(fan, fmt):
+    back = parse_fan(to_text(fan, fmt))
+    assert back == fan and back.rays == fan.rays and back.source_format == fmt
 
 
 def test_our_fan_file_with_support_and_extra_keys(tetrahedron_fan_file):
-    fan_file = read_fan(tetrahedron_fan_file)
-    assert fan_file.format == "hyperfan" and fan_file.support == "orthant"
-    assert len(fan_file.fan) == 47 and fan_file.fan.f_vector == (42, 132, 138, 47)
-    data = json.loads(to_hyperfan_text(P2, Cone.from_inequalities([(1, 0), (0, 1)])))
+    fan = read_fan(tetrahedron_fan_file)
+    assert fan.source_format == "hyperfan" and fan.support == "orthant"
+    assert len(fan) == 47 and fan.f_vector == (42, 132, 138, 47)
+    data = json.loads(to_text(P2, "hyperfan", support=Cone.from_inequalities([(1, 0), (0, 1)])))
     assert data["support"] == {"inequalities": [[0, 1], [1, 0]], "equations": []}
     assert parse_fan(json.dumps(data)).support == Cone.orthant(2)
 
@@ -42,15 +42,15 @@ def test_rational_rays_and_sparse_polymake_matrices():
         "MAXIMAL_CONES": [[0, 1], [1, 2], [0, 2], {"cols": 3}],
         "LINEALITY_SPACE": [{"2": "2"}, {"cols": 3}],
     })
-    assert parse_fan(text).fan == WITH_LINEALITY
+    assert parse_fan(text) == WITH_LINEALITY
 
 
 def test_peer_files_agree():
     for name in ("ngon6", "pent1", "grid3x3"):
         gfan = read_fan(PEERS / f"{name}.gfan.txt")
         polymake = read_fan(PEERS / f"{name}.polymake.poly")
-        assert (gfan.format, polymake.format) == ("gfan", "polymake")
-        assert gfan.fan == polymake.fan
+        assert (gfan.source_format, polymake.source_format) == ("gfan", "polymake")
+        assert gfan == polymake
 
 
 @pytest.mark.parametrize(
@@ -74,14 +74,14 @@ def test_unreadable_input(text, message):
 def test_gfan_reads_ours_and_we_read_gfan(gfan, tmp_path):
     points = "{(1,0,0),(1,1,0),(1,0,1),(1,1,1),(1,2,1),(1,0,2)}"
     produced = subprocess.run([gfan, "_secondaryfan"], input=points, capture_output=True, text=True, check=True).stdout
-    fan = parse_fan(produced).fan
+    fan = parse_fan(produced)
     assert fan.verify("complete").is_valid and fan.lineality_dim == 3
     ours = tmp_path / "ours.gfan"
     write_fan(fan, ours, "gfan")
     refined = subprocess.run([gfan, "_fancommonrefinement", "-i1", str(ours), "-i2", str(ours)], capture_output=True, text=True, check=True).stdout
-    assert parse_fan(refined).fan == fan
+    assert parse_fan(refined) == fan
     mother = Fan([(4, 0, 0), (0, 4, 0), (0, 0, 4), (2, 1, 1), (1, 2, 1), (1, 1, 2), (-1, -1, -1)],
                  [(0, 1, 4), (0, 3, 4), (1, 2, 5), (1, 4, 5), (0, 2, 3), (2, 3, 5), (3, 4, 5), (6, 0, 1), (6, 1, 2), (6, 2, 0)])
     write_fan(mother, ours, "gfan")
     again = subprocess.run([gfan, "_fancommonrefinement", "-i1", str(ours), "-i2", str(ours)], capture_output=True, text=True, check=True).stdout
-    assert parse_fan(again).fan == mother
+    assert parse_fan(again) == mother
