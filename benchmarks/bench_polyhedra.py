@@ -35,7 +35,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from hyperfan.polyhedra.fan_formats import read_fan, write_fan  # noqa: E402
+from hyperfan.io import read_fan, write_fan  # noqa: E402
 
 PEERS = ROOT.parent / "shared" / "peers" / "planar"
 
@@ -103,7 +103,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory(prefix="bench_polyhedra_") as tmp:
         work = Path(tmp)
         for name, (path, support) in make_fans(work, args.quick).items():
-            fan = read_fan(path).fan
+            fan = read_fan(path)
             poly = work / f"{name}.poly"
             write_fan(fan, poly, "polymake")
             row = {"fan": name, "maximal_cones": len(fan), "rays": len(fan.rays), "ambient_dim": fan.ambient_dim,

@@ -109,6 +109,8 @@ def plot_fan(
     if flips not in ("all", "several", "none"):
         raise ValueError(f"flips must be 'all', 'several' or 'none', not {flips!r}")
     data = FanSection.coerce(fan)
+    if data.surface is None:
+        flips = "none"  # only a surface fan's facets know their flips
     n = data.ambient_dim
     heading = _title(data) if title is None else title
     if n == 3:

@@ -1,0 +1,53 @@
+"""The one atomic writer: the target is replaced whole or not at all, nothing is left behind."""
+
+from __future__ import annotations
+
+import os
+
+import pytest
+
+from hyperfan.errors import FormatError
+from hyperfan.io.atomic import atomic_write, atomic_writer
+
+
+def test_replaces_the_target_and_leaves_no_temporary_file(tmp_path):
+    target = tmp_path / "fan.json"
+    target.write_text("old\n")
+    atomic_write(target, "new\n")
+    assert target.read_text() == "new\n" and os.listdir(tmp_path) == ["fan.json"]
+    atomic_write(target, b"\x89PNG")
+    assert target.read_bytes() == b"\x89PNG"
+
+
+def test_an_exception_while_writing_keeps_the_old_file(tmp_path):
+    target = tmp_path / "fan.json"
+    target.write_text("old\n")
+    with pytest.raises(RuntimeError):
+        with atomic_writer(target) as handle:
+            handle.write("half a fan")
+            raise RuntimeError("the computation failed")
+    assert target.read_text() == "old\n" and os.listdir(tmp_path) == ["fan.json"]
+
+
+def test_an_unwritable_place_is_a_format_error_naming_the_path(tmp_path):
+    with pytest.raises(FormatError, match="cannot write .*missing"):
+        atomic_write(tmp_path / "missing" / "fan.json", "x")
+    assert os.listdir(tmp_path) == []
+
+
+def test_temporary_names_are_unique_and_created_exclusively(tmp_path, monkeypatch):
+    """A temporary file of the same name (another writer's) is never opened: the writer
+    picks another name."""
+    import secrets
+
+    names = iter(["aaaaaaaaaaaa", "aaaaaaaaaaaa", "bbbbbbbbbbbb"])
+    monkeypatch.setattr(secrets, "token_hex", lambda n: next(names))
+    other = tmp_path / ".fan.json.aaaaaaaaaaaa.tmp"
+    with atomic_writer(tmp_path / "fan.json") as handle:
+        handle.write("mine")
+        assert other.exists()  # ours, the first name
+        with atomic_writer(tmp_path / "fan.json") as second:  # a second writer at the same time
+            second.write("theirs")
+            assert (tmp_path / ".fan.json.bbbbbbbbbbbb.tmp").exists()
+    assert (tmp_path / "fan.json").read_text() == "mine"
+    assert sorted(os.listdir(tmp_path)) == ["fan.json"]
