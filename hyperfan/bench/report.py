@@ -151,7 +151,8 @@ def run_report(
     command: str,
     log: Callable[[str], None] | None = None,
 ) -> dict[str, Any]:
-    """Everything of one run: machine, command, the table's rows, fan shares, the flip series."""
+    """Everything of one run: machine, command, the table's rows, fan shares, the flip series
+    (one function, as the report is one document assembled in the order it is printed)."""
     backends = list(backends)
     for b in backends:
         get_backend(b)  # fails early, naming the pip extra, if a library is missing

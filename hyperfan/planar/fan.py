@@ -76,6 +76,8 @@ def quotient_cone(config: PointConfiguration, t: Triangulation, method: str = "p
 
     ``method`` is ``"python"`` (this package's integer double description, fast on small
     cones) or ``"cdd"`` (pycddlib's GMP double description); the tests compare the two.
+    (About 60 lines: the rows, either double description, then the facets as the maximal
+    tight masks, in one pass each.)
     """
     free = config.free_indices
     dim = len(free)
@@ -161,30 +163,13 @@ class PlanarFan(Fan):
     module docstring), in the order of ``rays``."""
 
     support = "complete"
+    full_dimensional = True
 
     def __init__(self, config: PointConfiguration, rays: Sequence[IntVector], quotient_rays: Sequence[IntVector], cones: Sequence[FanCone], seconds: float = 0.0):
         self._init_known(rays, cones, config.lineality, config.num_points)
         self.config = config
         self.quotient_rays = list(quotient_rays)
         self.seconds = seconds
-
-    @property
-    def dim(self) -> int:  # type: ignore[override]
-        return self.ambient_dim
-
-    def _cones_for_faces(self):
-        n = self.ambient_dim
-        return ((c.ray_indices, n, [f.rays for f in c.facets]) for c in self.fan_cones)
-
-    @cached_property
-    def faces(self) -> dict[frozenset[int], int]:  # type: ignore[override]
-        with paused_garbage_collector():
-            return Fan.faces.func(self)  # type: ignore[attr-defined]
-
-    @cached_property
-    def f_vector(self) -> tuple[int, ...]:  # type: ignore[override]
-        with paused_garbage_collector():
-            return Fan.f_vector.func(self)  # type: ignore[attr-defined]
 
     def __repr__(self) -> str:
         return f"<PlanarFan of {self.config!r}: {len(self.fan_cones)} maximal cones, {len(self.rays)} rays, f-vector {self.f_vector}>"

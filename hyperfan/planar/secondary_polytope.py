@@ -64,7 +64,7 @@ class SecondaryPolytope:
 
     def edges(self) -> list[tuple[int, int]]:
         """Pairs of vertices joined by an edge: the maximal cones sharing a facet."""
-        return sorted({tuple(sorted((i, f.neighbour))) for i, c in enumerate(self.fan.maximal_cones) for f in c.facets})  # type: ignore[misc]
+        return sorted({tuple(sorted((i, f.neighbour))) for i, c in enumerate(self.fan.fan_cones) for f in c.facets})  # type: ignore[misc]
 
     def normal_cone(self, index: int) -> Cone:
         """The inner normal cone at vertex ``index``, as an exact cone in ``R^n``."""

@@ -10,6 +10,9 @@ they are missing.
     graph of the maximal cones (5 or more): :mod:`.fan_pictures`.
 ``write_fan_html(fan, "fan.html")``
     the interactive 3D view for 4 punctures, one self-contained HTML file: :mod:`.fan3d`.
+``FanSection(fan)``
+    the exact section of a fan by the simplex that the pictures draw (polygons, polytopes,
+    flip counts): :mod:`.fan_geometry`.
 ``draw_surface(surface, "tri.png")``
     the glued triangles and the Poincaré disk with horocycles: :mod:`.surface_pictures`.
 """
@@ -18,7 +21,7 @@ from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["plot_fan", "write_fan_html", "fan_3d_figure", "draw_surface"]
+__all__ = ["plot_fan", "write_fan_html", "fan_3d_figure", "draw_surface", "FanSection", "face_projection"]
 
 
 def __getattr__(name: str) -> Any:
@@ -30,6 +33,10 @@ def __getattr__(name: str) -> Any:
         from . import fan3d
 
         return getattr(fan3d, name)
+    if name in ("FanSection", "face_projection"):
+        from . import fan_geometry
+
+        return getattr(fan_geometry, name)
     if name == "draw_surface":
         from .surface_pictures import draw_surface
 

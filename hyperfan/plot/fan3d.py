@@ -23,7 +23,10 @@ __all__ = ["fan_3d_figure", "write_fan_html"]
 
 def fan_3d_figure(fan: Any, shrink: float = 0.8, title: str | None = None) -> Any:
     """The plotly figure of the section of a fan in R^4 (traces: one mesh and one wireframe
-    per maximal cone, the faces needing several flips, the simplex's edges and corners)."""
+    per maximal cone, the faces needing several flips, the simplex's edges and corners).
+
+    Long because it is one figure: each trace takes a few lines of plotly options, and
+    splitting them apart would only pass the same dozen variables around."""
     go = require("plotly.graph_objects")
     data = FanSection.coerce(fan)
     if data.ambient_dim != 4:

@@ -139,7 +139,10 @@ def develop(t: DecoratedTriangulation, star: bool | int = True, root: int | None
     """Cut ``t`` open into a disk (see the module docstring).  ``star=True`` starts with the
     triangles around :func:`star_centre` when there is one (``star=v``: around puncture v,
     which must have at most one corner in each triangle); otherwise (or with ``star=False``)
-    breadth first from ``root`` (default :func:`dual_centre`)."""
+    breadth first from ``root`` (default :func:`dual_centre`).
+
+    Long because the star start and the breadth-first growth share the placement of a
+    triangle against an already placed edge, which stays inline in the loop."""
     dev = Development(t)
     placed: set[int] = set()
     queue: deque[int] = deque()

@@ -130,6 +130,8 @@ def fan_f_vector(cones: Iterable[tuple[Iterable[int], int, Iterable[Iterable[int
 
 
 def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool) -> dict[int, int]:
+    """The faces of a fan dimension by dimension (see :func:`fan_faces`); long because it is
+    the hot loop of the f-vector of fans with 10^7 faces, kept in one frame on purpose."""
     # A face is named by the sorted tuple of its global ray indices and worked on as a mask
     # over the rays of one cone containing it, its host, whose rays are kept sorted so that the
     # name of a sub-face is read off its mask.  (Bit masks over all rays as names are quicker on

@@ -33,6 +33,7 @@ from typing import TYPE_CHECKING, Any, Iterable, NamedTuple, Optional, Sequence
 
 from ..cached import cached_property
 from ..errors import InputError
+from ..gc_pause import paused_garbage_collector
 from ..numbers import primitive_integer_vector
 from ..numbers.linalg import canonical_basis, project_orthogonally
 from .cone import Cone
@@ -189,6 +190,8 @@ class Fan:
     @cached_property
     def dim(self) -> int:
         """The largest dimension of a cone (the lineality dimension for a fan without cones)."""
+        if self.full_dimensional:
+            return self.ambient_dim if self.maximal_cones else self.lineality_dim
         return max((c.dim for c in self.maximal_cones), default=self.lineality_dim)
 
     @property
@@ -244,7 +247,8 @@ class Fan:
         indices, with its dimension: each face once, top down from the maximal cones' facets
         (:func:`.face_lattice.fan_faces`).  Meaningful for a valid fan."""
         bottom = self.lineality_dim
-        return fan_faces(self._cones_for_faces(), bottom, lowest=bottom + 1)[0]
+        with paused_garbage_collector():
+            return fan_faces(self._cones_for_faces(), bottom, lowest=bottom + 1)[0]
 
     @cached_property
     def f_vector(self) -> tuple[int, ...]:
@@ -257,10 +261,14 @@ class Fan:
             for dim in self.faces.values():
                 counts[dim - bottom - 1] += 1
             return tuple(counts)
-        by_dim = fan_f_vector(self._cones_for_faces(), bottom, bottom + 1)
+        with paused_garbage_collector():
+            by_dim = fan_f_vector(self._cones_for_faces(), bottom, bottom + 1)
         return tuple(by_dim.get(d, 0) for d in range(bottom + 1, self.dim + 1))
 
     def _cones_for_faces(self) -> Iterable[tuple[tuple[int, ...], int, list[frozenset[int]]]]:
+        if self.full_dimensional:  # every maximal cone has the ambient dimension: no rank to compute
+            n = self.ambient_dim
+            return ((c.ray_indices, n, [f.rays for f in c.facets]) for c in self.fan_cones)
         for k, cone in enumerate(self.maximal_cones):
             if cone.lineality != self.lineality:
                 raise InputError(f"cone {k} has a larger lineality space than the fan: these cones are not a fan (verify says why)")
@@ -305,6 +313,7 @@ class Fan:
 
     # -- checks ---------------------------------------------------------------------------
 
+    full_dimensional = False  # True for fans known to be pure and full-dimensional (the secondary fans)
     source_format: str | None = None  # the format of the file it was read from, if any
     support: Any = None  # the support the fan claims ("complete", "orthant", a Cone) if known
 

@@ -183,6 +183,10 @@ def run_reverse_search(
     the checkpoint's).  ``budget``: cones per task (default adaptive).  ``assemble=False``
     leaves the fan in the stream (``checkpoint`` needed) instead of building a
     :class:`SurfaceFan` in memory.  ``inspect``: census data on intermediate triangulations.
+
+    Long because it is the one loop that owns the run's state (the pending subtrees, the
+    stream's length and the checkpoint's timing) for all three executors; the state is
+    consistent only between its steps, which is why they are not spread over functions.
     """
     if jobs < 1:
         raise InputError(f"jobs must be at least 1, got {jobs}")

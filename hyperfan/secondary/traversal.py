@@ -27,7 +27,6 @@ import time
 from collections import deque
 from typing import Any, Callable, Optional, Sequence
 
-from ..cached import cached_property
 from ..errors import InputError, InternalError
 from ..gc_pause import paused_garbage_collector
 from ..polyhedra.fan import Fan, FanCone, FanFacet
@@ -86,6 +85,7 @@ class SurfaceFan(Fan):
     """
 
     support = "orthant"
+    full_dimensional = True
 
     def __init__(self, surface: DecoratedTriangulation, rays: Sequence[IntVector], cones: Sequence[FanCone], seconds: float = 0.0,
                  orbits: Any = None):
@@ -93,24 +93,6 @@ class SurfaceFan(Fan):
         self.surface = surface
         self.seconds = seconds
         self.orbits = orbits
-
-    @property
-    def dim(self) -> int:  # type: ignore[override]
-        return self.ambient_dim if self.fan_cones else 0
-
-    def _cones_for_faces(self):
-        n = self.ambient_dim
-        return ((c.ray_indices, n, [f.rays for f in c.facets]) for c in self.fan_cones)
-
-    @cached_property
-    def faces(self) -> dict[frozenset[int], int]:  # type: ignore[override]
-        with paused_garbage_collector():
-            return Fan.faces.func(self)  # type: ignore[attr-defined]
-
-    @cached_property
-    def f_vector(self) -> tuple[int, ...]:  # type: ignore[override]
-        with paused_garbage_collector():
-            return Fan.f_vector.func(self)  # type: ignore[attr-defined]
 
     def __repr__(self) -> str:
         return f"<SurfaceFan of {self.surface!r}: {len(self.fan_cones)} maximal cones, {len(self.rays)} rays, f-vector {self.f_vector}>"
