@@ -66,6 +66,10 @@ class FanPicture:
         """Write the picture (png, svg or pdf, by the suffix) atomically."""
         save_figure(self.figure, path, dpi)
 
+    def __repr__(self) -> str:
+        return (f"<FanPicture {self.kind}: {len(self.polygons) or len(self.cone_labels)} cones drawn, "
+                f"{len(self.facet_marks)} facet marks>")
+
     def _repr_png_(self) -> bytes:
         """The picture in a notebook cell's output (Jupyter calls this)."""
         import io
