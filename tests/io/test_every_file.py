@@ -85,6 +85,7 @@ def test_every_fan_command_accepts_it(written, name, tmp_path, capsys):
     capsys.readouterr()
     require_module("matplotlib")
     assert main(["plot", path, "-o", str(tmp_path / "fan.png")]) == 0
+    require_module("matplotlib.pyplot").close("all")  # type: ignore[attr-defined]
     assert (tmp_path / "fan.png").read_bytes()[:4] == b"\x89PNG"
     out = capsys.readouterr().out
     if kind == "planar":  # six heights: the dual graph, without flip counts (a planar fan has none)

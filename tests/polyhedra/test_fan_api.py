@@ -105,6 +105,7 @@ def test_plot_returns_a_picture_a_notebook_shows(fans, tmp_path):
     assert picture._repr_png_()[:4] == b"\x89PNG"
     sphere = hyperfan.secondary_fan(library.thrice_punctured_sphere())
     assert sphere.plot().cone_labels == ["A", "B", "C", "D"]
+    require_module("matplotlib.pyplot").close("all")  # type: ignore[attr-defined]
 
 
 def test_cone_containing_on_a_plain_fan():
