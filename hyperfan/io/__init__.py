@@ -35,7 +35,7 @@ import json
 from pathlib import Path
 from typing import Any
 
-from ..errors import FormatError, InputError
+from ..errors import FormatError, InputError, InternalError
 
 __all__ = ["FORMATS", "read_fan", "parse_fan", "write_fan", "to_text", "atomic_write"]
 
@@ -62,7 +62,10 @@ def read_fan(path: str | Path) -> Any:
     except UnicodeDecodeError:
         raise FormatError(f"{path}: not a text file") from None
     if STREAM_FORMAT in first:
-        fan = fan_from_stream(path, check=False)  # verify, not the reader, judges the cones
+        try:
+            fan = fan_from_stream(path, check=False)  # verify, not the reader, judges the cones
+        except InternalError:  # not even a collection with at most two cones at a facet
+            fan = _plain_fan_of_stream(path)
         fan.source_format = "jsonl"
         return fan
     try:
@@ -72,6 +75,20 @@ def read_fan(path: str | Path) -> Any:
     except UnicodeDecodeError:
         raise FormatError(f"{path}: not a text file") from None
     return parse_fan(text, str(path))
+
+
+def _plain_fan_of_stream(path: str | Path) -> Any:
+    """The cones of a stream whose cones are not a fan (a cone twice, or three at a facet) as
+    a plain fan in the orthant, for :func:`~hyperfan.polyhedra.verify.verify` to judge."""
+    from ..polyhedra.fan import Fan
+    from .stream import read_stream
+
+    head, records = read_stream(path)
+    ray_index: dict[tuple[int, ...], int] = {}
+    cones = [[ray_index.setdefault(tuple(r), len(ray_index)) for r in record.rays] for record in records]
+    fan = Fan(list(ray_index), cones, ambient_dim=head["ambient_dim"])
+    fan.support = "orthant"
+    return fan
 
 
 def parse_fan(text: str, name: str = "<string>") -> Any:

@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from .. import __version__
-from ..errors import FormatError
+from ..errors import FormatError, InternalError
 from ..secondary.orbits import expand_orbits
 from ..secondary.records import ConeRecord
 from ..secondary.traversal import SurfaceFan
@@ -65,4 +65,7 @@ def fan_from_orbits(data: dict[str, Any], name: str = "<data>") -> SurfaceFan:
         representatives = [(ConeRecord.from_json(rep), int(rep.get("orbit_size", 0))) for rep in data["representatives"]]
     except (KeyError, TypeError, ValueError) as error:
         raise FormatError(f"{name}: a malformed orbits file ({type(error).__name__}: {error})") from None
-    return expand_orbits(surface, generators, representatives)
+    try:
+        return expand_orbits(surface, generators, representatives)
+    except InternalError as error:  # the file's orbits, not hyperfan, are wrong
+        raise FormatError(f"{name}: the orbits of its representatives are not a fan: {error}") from None

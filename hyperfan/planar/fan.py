@@ -190,7 +190,10 @@ class PlanarFan(Fan):
         if len(point) != self.ambient_dim:
             raise InputError(f"heights of this configuration are {self.ambient_dim} numbers, not {len(point)}")
         t = lower_hull_triangulation(self.config, PerturbedHeights(tuple(point)))
-        return self._index_of_triangulation.get(t.triangles)
+        index = self._index_of_triangulation.get(t.triangles)
+        if index is None:
+            raise InternalError("the lower hull gave a triangulation that is not a maximal cone's of the fan")
+        return index
 
     @cached_property
     def _index_of_triangulation(self) -> dict[tuple, int]:

@@ -118,8 +118,10 @@ class SurfaceFan(Fan):
         if any(x < 0 for x in weight) or not any(weight):
             return None
         t, _ = flip_to_delaunay(self.surface, PerturbedWeight(weight))
-        cone = TriangulationCone(t).cone
-        return self._index_of_cone.get(cone.key)
+        index = self._index_of_cone.get(TriangulationCone(t).cone.key)
+        if index is None:
+            raise InternalError("the flip algorithm ended at a cone that is not a maximal cone of the fan")
+        return index
 
     def interior_facets(self) -> dict[frozenset[int], list[int]]:
         """Each interior facet with the maximal cones it belongs to."""

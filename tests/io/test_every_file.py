@@ -135,3 +135,24 @@ def test_gfan_reads_a_surface_fan_back(gfan, tmp_path):
     refined = subprocess.run([gfan, "_fancommonrefinement", "-i1", str(path), "-i2", str(path)], capture_output=True, text=True, check=True).stdout
     back = hyperfan.io.parse_fan(refined)
     assert back == fan and back.f_vector == fan.f_vector
+
+
+def test_a_stream_whose_cones_are_not_a_fan_is_judged_by_verify(written, tmp_path, capsys):
+    """A cone written twice is not a fan: verify says so (exit 1), the reader does not crash."""
+    lines = written["fan.jsonl"].read_text().splitlines(keepends=True)
+    twice = tmp_path / "twice.jsonl"
+    cones = lines[1:-1]
+    twice.write_text(lines[0] + "".join(cones) + cones[0] + json.dumps({"end": True, "maximal_cones": len(cones) + 1}) + "\n")
+    fan = read_fan(twice)
+    assert len(fan) == 48 and fan.support == "orthant" and not fan.verify().is_valid
+    assert main(["verify", str(twice)]) == 1
+    assert "duplicated cone: cones 0 and 47" in capsys.readouterr().out
+
+
+def test_an_orbits_file_whose_orbits_are_not_a_fan_is_refused(written, tmp_path, capsys):
+    data = json.loads(written["orbits.json"].read_text())
+    data["representatives"] = data["representatives"][1:]  # an orbit missing: facets with one cone
+    broken = tmp_path / "broken.json"
+    broken.write_text(json.dumps(data))
+    assert main(["verify", str(broken)]) == 2
+    assert "the orbits of its representatives are not a fan" in capsys.readouterr().err
