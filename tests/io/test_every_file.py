@@ -12,6 +12,7 @@ import pytest
 import hyperfan
 from hyperfan.cli.main import main
 from hyperfan.io import read_fan
+from hyperfan.plot import FanSection
 from hyperfan.surface.formats import read_surface
 from optional_packages import require_module
 
@@ -156,3 +157,18 @@ def test_an_orbits_file_whose_orbits_are_not_a_fan_is_refused(written, tmp_path,
     broken.write_text(json.dumps(data))
     assert main(["verify", str(broken)]) == 2
     assert "the orbits of its representatives are not a fan" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("name", [n for n, (_, _, kind) in WRITERS.items() if kind == "surface"])
+def test_interactive_names_cones_from_every_surface_fan_file(written, name):
+    import sys
+
+    result = subprocess.run(
+        [sys.executable, "-m", "hyperfan", "interactive", TETRAHEDRON, "--fan", str(written[name])],
+        input="show\n", capture_output=True, text=True, timeout=120, cwd=ROOT,
+    )
+    assert result.returncode == 0, result.stderr
+    fan = read_fan(written[name])
+    own = fan.index_of(hyperfan.triangulation_cone(read_surface(TETRAHEDRON)).cone)
+    letter = FanSection(fan).labels[own]  # the tetrahedron's own cone, lettered as 'plot' letters it
+    assert f"cone: a maximal cone, cone {letter} of the fan" in result.stdout
