@@ -7,6 +7,14 @@ set of indices of its rays (Sage's convention), so faces of different maximal co
 same rays are the same cone of the fan.  Building a fan does not check the fan axioms; that
 is :func:`hyperfan.polyhedra.verify.verify` (also :meth:`Fan.verify`).
 
+This is the one fan type of hyperfan: the secondary fans of surfaces
+(:class:`~hyperfan.secondary.traversal.SurfaceFan`) and of planar point sets
+(:class:`~hyperfan.planar.fan.PlanarFan`) are subclasses that know their cones exactly and
+add their data to each :class:`FanCone` (the triangulation) and :class:`FanFacet` (flips,
+circuits).  Every fan has :attr:`Fan.fan_cones`, the maximal cones with their facets and
+neighbours, and the same methods: ``verify``, ``polytopality``, ``write``, ``plot``,
+``cone_containing``.
+
 The fan of the projective plane, three cones around the origin:
 
 >>> fan = Fan([(1, 0), (0, 1), (-1, -1)], [[0, 1], [1, 2], [2, 0]])
@@ -16,6 +24,10 @@ The fan of the projective plane, three cones around the origin:
 True
 >>> [sorted(c) for c in fan.cones(1)]
 [[0], [1], [2]]
+>>> fan.fan_cones[0].facets[0]
+FanFacet(rays=frozenset({0}), normal=(0, 1), neighbour=2, weakly_delaunay=(), flip_sequence=(), circuit=())
+>>> fan.cone_containing((-1, 5)), fan
+(1, Fan([[1, 0], [0, 1], [-1, -1]], [[0, 1], [1, 2], [0, 2]]))
 
 Refinement: the fan with the positive diagonal ray added refines it.
 
