@@ -2,7 +2,7 @@
 
     python3 benchmarks/bench_planar.py [--repeats 3] [--extra] [--no-polymake]
 
-For every configuration of ``shared/peers/planar`` (and with ``--extra`` a few larger ones:
+For every configuration of ``tests/data/planar`` (and with ``--extra`` a few larger ones:
 convex 10- and 11-gons, where gfan takes seconds, and a random 10-point set, where gfan
 overflows) this runs, in one sitting and alternating between the programs, each of
 
@@ -36,7 +36,7 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-PEERS = ROOT.parent / "shared" / "peers" / "planar"
+PEERS = ROOT / "tests" / "data" / "planar"
 RESULTS = ROOT / "benchmarks" / "results"
 
 

@@ -37,7 +37,7 @@ sys.path.insert(0, str(ROOT))
 
 from hyperfan.polyhedra.fan_formats import read_fan, write_fan  # noqa: E402
 
-PEERS = ROOT.parent / "shared" / "peers" / "planar"
+PEERS = ROOT / "tests" / "data" / "planar"
 
 
 def timed(command: list[str], timeout: float) -> tuple[float, int | None, str, str]:

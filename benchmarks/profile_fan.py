@@ -76,7 +76,9 @@ def run(punctures: int) -> None:
     stats.stream = out
     stats.sort_stats("tottime").print_stats(20)
     stats.sort_stats("cumulative").print_stats(30)
-    text = out.getvalue().replace(str(ROOT) + "/", "")
+    # paths relative to the repository, the standard library's as <stdlib>/ (no machine's paths in the record)
+    stdlib = str(Path(pstats.__file__).resolve().parent)
+    text = out.getvalue().replace(str(ROOT) + "/", "").replace(stdlib + "/", "<stdlib>/")
     results = ROOT / "benchmarks" / "results"
     results.mkdir(parents=True, exist_ok=True)
     (results / f"profile_sphere{punctures}.txt").write_text(text)

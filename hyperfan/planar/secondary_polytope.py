@@ -6,7 +6,7 @@ Kapranov, Zelevinsky).  Scale: normalised volume (twice the area).  Its dimensio
 ``n - 3``, because ``<l, phi_T>`` is the same for every triangulation ``T`` when ``l`` is an
 affine height.
 
-Sign convention (inner normal fans, ``shared/docs/mathematics.md``): for heights ``h`` in
+Sign convention (inner normal fans, ``docs/mathematics.md``): for heights ``h`` in
 the cone of ``T``, ``phi_T`` minimises ``<h, .>`` over the polytope.  Indeed
 ``<h, phi_T> = 3 * (integral of the piecewise affine function of h on T)``, and the lower
 hull's function is the pointwise smallest one.

@@ -1,6 +1,6 @@
 """Polytopality: is a fan the inner normal fan of a polyhedron?  Exact, with certificates.
 
-Conventions (``shared/docs/mathematics.md``): inner normal fans; the cone of a vertex v of P
+Conventions (``docs/mathematics.md``): inner normal fans; the cone of a vertex v of P
 is the set of w whose minimum over P is attained at v.  A fan with convex support S is such a
 normal fan iff there is a continuous function phi, linear on each maximal cone
 (``phi(w) = <v_C, w>`` on C), concave, and strictly so across every interior wall: for

@@ -69,7 +69,7 @@ def thrice_punctured_sphere(lengths: Sequence[Any] | None = None, backend: str |
 def tetrahedron(lengths: Sequence[Any] | None = None, backend: str | Backend | None = None) -> DecoratedTriangulation:
     """The sphere with four punctures as the boundary of a tetrahedron,
     ``(0,1,2)(~0,3,4)(~1,~4,5)(~2,~5,~3)``.  This is polymake's tetrahedron of
-    ``shared/peers/surfaces/`` with the same edge order and puncture numbering."""
+    ``tests/data/surfaces/`` with the same edge order and puncture numbering."""
     return _make([(0, 1, 2), (~0, 3, 4), (~1, ~4, 5), (~2, ~5, ~3)], lengths, backend)
 
 

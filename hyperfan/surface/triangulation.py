@@ -6,7 +6,7 @@ half-edges counter-clockwise, and the whole combinatorics is one ``next`` permut
 Tuples of length ``2 * num_edges`` indexed directly by a signed half-edge (negative indices
 count from the end) hold ``next``, the face of each half-edge and the puncture at its tail.
 
-Punctures are numbered as in ``shared/docs/mathematics.md``: scanning the half-edges face by
+Punctures are numbered as in ``docs/mathematics.md``: scanning the half-edges face by
 face in the order written, the first one whose tail is not yet numbered gets the next
 number.  The numbering is then *carried* through flips, never recomputed, so coordinates
 keep their meaning; an explicit numbering can be given instead.

@@ -2,7 +2,7 @@
 
 In-process through ``hyperfan.cli.main.main`` (fast), and a few runs of ``python -m
 hyperfan`` as a real process (the entry point, exit statuses, no progress off a terminal).
-Expected numbers come from the thesis and polymake (shared/peers/surfaces/README.md).
+Expected numbers come from the thesis and polymake (tests/data/surfaces/polymake.json).
 """
 
 from __future__ import annotations

@@ -17,7 +17,7 @@ from hyperfan.polyhedra.fan import Fan
 from hyperfan.polyhedra.fan_formats import write_fan
 from hyperfan.polyhedra.polytopal import check_certificate
 
-PEERS = Path(__file__).resolve().parents[3] / "shared" / "peers" / "planar"
+PEERS = Path(__file__).resolve().parents[1] / "data" / "planar"
 SQUARE = [(1, 0), (0, 1), (-1, 0), (0, -1), (1, 1)]
 
 

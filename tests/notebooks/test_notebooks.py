@@ -8,6 +8,7 @@ states).  Needs the ``notebook`` extra (nbclient, ipykernel); under CI a missing
 from __future__ import annotations
 
 import json
+import sys
 from pathlib import Path
 
 import pytest
@@ -21,15 +22,22 @@ def _require(module: str):
 
 
 @pytest.fixture(scope="module")
-def kernel():
+def kernel(tmp_path_factory):
     """One Jupyter kernel for all the notebooks (starting one costs seconds); each notebook
-    begins with ``%reset -f`` so none sees another's variables."""
+    begins with ``%reset -f`` so none sees another's variables.  The kernel is this very
+    interpreter (``.venv/bin/python`` after ``bash scripts/setup``), whatever other kernels
+    named ``python3`` the machine has (Debian's python3-ipykernel has one on /usr/bin/python3)."""
     _require("nbformat")
     _require("nbclient")
     _require("matplotlib")
+    from jupyter_client.kernelspec import KernelSpecManager
     from jupyter_client.manager import KernelManager
 
-    manager = KernelManager(kernel_name="python3")
+    specs = tmp_path_factory.mktemp("kernels")
+    (specs / "python3").mkdir()
+    argv = [sys.executable, "-m", "ipykernel_launcher", "-f", "{connection_file}"]
+    (specs / "python3" / "kernel.json").write_text(json.dumps({"argv": argv, "display_name": "Python 3", "language": "python"}))
+    manager = KernelManager(kernel_name="python3", kernel_spec_manager=KernelSpecManager(kernel_dirs=[str(specs)]))
     manager.start_kernel(cwd=str(NOTEBOOKS))
     yield manager
     manager.shutdown_kernel(now=True)
@@ -48,6 +56,15 @@ def run_notebook(name: str, tmp_path: Path, kernel) -> dict:
             if line.startswith("RESULTS "):
                 return json.loads(line[len("RESULTS "):])
     raise AssertionError(f"{name} printed no RESULTS line")
+
+
+def test_the_kernel_is_this_interpreter(kernel):
+    import nbformat
+    from nbclient import NotebookClient
+
+    notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("import sys; print(sys.executable)")])
+    NotebookClient(notebook, km=kernel, timeout=60, kernel_name="python3").execute()
+    assert notebook.cells[0].outputs[0]["text"].strip() == sys.executable
 
 
 def test_every_notebook_is_tested():

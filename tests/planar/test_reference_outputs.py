@@ -1,4 +1,4 @@
-"""Every configuration of shared/peers/planar against the peers' stored answers.
+"""Every configuration of tests/data/planar against the peers' stored answers.
 
 Counts (the README table), and where a reference exists the fan itself modulo the
 lineality space: gfan's and polymake's rays are projected orthogonally onto the complement
@@ -29,9 +29,9 @@ from hyperfan.planar.formats import (
 from hyperfan.planar.lower_hull import regular_triangulation
 from hyperfan.planar.secondary_polytope import check_normal_fan
 
-PEERS = Path(__file__).resolve().parents[3] / "shared" / "peers" / "planar"
+PEERS = Path(__file__).resolve().parents[1] / "data" / "planar"
 
-# config: (points, regular, fine regular, maximal cones, rays), from PEERS/README.md
+# config: (points, regular, fine regular, maximal cones, rays), from tests/data/README.md
 TABLE = {
     "ngon5": (5, 5, 5, 5, 5),
     "ngon6": (6, 14, 14, 14, 9),
@@ -59,15 +59,11 @@ def with_reference(suffix):
 
 
 def test_every_configuration_is_in_the_table():
-    if not PEERS.is_dir():
-        pytest.skip("shared/peers/planar is not there")
     assert sorted(p.stem for p in PEERS.glob("*.points")) == sorted(TABLE)
 
 
 @pytest.mark.parametrize("name", sorted(TABLE))
 def test_counts_and_normal_fan(name):
-    if not PEERS.is_dir():
-        pytest.skip("shared/peers/planar is not there")
     fan = fan_of(name)
     points, regular, fine, cones, rays = TABLE[name]
     assert (fan.config.num_points, fan.num_regular, fan.num_fine_regular, len(fan.maximal_cones), len(fan.rays)) == (

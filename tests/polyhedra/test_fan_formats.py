@@ -14,7 +14,7 @@ from hyperfan.polyhedra.cone import Cone
 from hyperfan.polyhedra.fan import Fan
 from hyperfan.polyhedra.fan_formats import parse_fan, read_fan, to_gfan_text, to_hyperfan_text, to_polymake_text, write_fan
 
-PEERS = Path(__file__).resolve().parents[3] / "shared" / "peers" / "planar"
+PEERS = Path(__file__).resolve().parents[1] / "data" / "planar"
 P2 = Fan([(1, 0), (0, 1), (-1, -1)], [[0, 1], [1, 2], [2, 0]])
 WITH_LINEALITY = Fan([(1, 0, 0), (0, 1, 0), (-1, -1, 0)], [[0, 1], [1, 2], [2, 0]], lineality=[(0, 0, 1)])
 

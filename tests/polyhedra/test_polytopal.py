@@ -15,7 +15,7 @@ from hyperfan.polyhedra.fan import Fan
 from hyperfan.polyhedra.fan_formats import read_fan
 from hyperfan.polyhedra.polytopal import check_certificate, polytopality
 
-PEERS = Path(__file__).resolve().parents[3] / "shared" / "peers" / "planar"
+PEERS = Path(__file__).resolve().parents[1] / "data" / "planar"
 
 
 

@@ -15,7 +15,7 @@ from hyperfan.polyhedra.verify import DUPLICATE, GAP, IMPROPER, LINEALITY, NOT_M
 
 SQUARE_RAYS = [(1, 0), (0, 1), (-1, 0), (0, -1), (1, 1)]
 SQUARE = [[0, 1], [1, 2], [2, 3], [3, 0]]
-PEERS = Path(__file__).resolve().parents[3] / "shared" / "peers" / "planar"
+PEERS = Path(__file__).resolve().parents[1] / "data" / "planar"
 E1, E2, E3, S = (1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)
 
 

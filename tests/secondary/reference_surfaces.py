@@ -1,4 +1,4 @@
-"""The reference surfaces of ``shared/peers/surfaces/README.md`` (polymake's DCELs) and of the
+"""The reference surfaces of ``tests/data/surfaces/polymake.json`` (polymake's DCELs) and of the
 thesis, for the tests of this folder."""
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
-"""The facts of ``shared/docs/mathematics.md`` ("Facts that tests can use") as named tests.
+"""The facts of ``docs/mathematics.md`` ("Facts that tests can use") as named tests.
 
 Expected values come from the thesis (sections 5.1-5.4), mathematics.md and polymake's
-reference answers in ``shared/peers/surfaces/README.md``; structural checks
+reference answers in ``tests/data/surfaces/polymake.json``; structural checks
 (:mod:`.fan_checks`) recompute with their own exact arithmetic what a fan must satisfy.
 """
 

@@ -7,7 +7,7 @@ in the same horocycle-length coordinates (punctures numbered by its head labels,
 hyperfan's polymake writer uses), each scaled so that its first non-zero entry is 1; hyperfan's
 primitive integer rays are normalised the same way before comparing.
 
-Surfaces: the reference surfaces of shared/peers/surfaces/README.md, the thesis' tori
+Surfaces: the reference surfaces of tests/data/surfaces/polymake.json, the thesis' tori
 (also starting from triangulations whose cone is a facet or {0}) and random surfaces with
 at most four punctures (random gluings, random lengths p/q, several genera).
 """

@@ -66,7 +66,7 @@ def test_random_surface_refuses_non_hyperbolic_types(genus, punctures):
 
 
 def test_tetrahedron_is_polymakes():
-    """``shared/peers/surfaces/README.md``: polymake's four-punctured sphere has DCEL rows
+    """``tests/data/surfaces/polymake.json``: polymake's four-punctured sphere has DCEL rows
     [head(2i), head(2i+1), next(2i), next(2i+1)] as below; the constructor claims the same
     edge order and puncture numbering."""
     from hyperfan.surface.formats import from_data

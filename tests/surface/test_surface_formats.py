@@ -58,7 +58,7 @@ def test_hyperfan_format_matches_the_issue_example():
 
 def test_polymake_dcel_rows_follow_polymakes_convention():
     """[head(2i), head(2i+1), next(2i), next(2i+1)] with half-edges 2i = i, 2i+1 = ~i; the
-    pin-cushion's rows are the ones polymake prints (shared/peers/surfaces/README.md)."""
+    pin-cushion's rows are the ones polymake prints (tests/data/surfaces/polymake.json)."""
     t = thrice_punctured_sphere(["1", "3/2", "2"])
     data = to_data(t, "polymake")
     assert data["_type"] == "topaz::HyperbolicSurface"
