@@ -3,9 +3,9 @@
 A clone has the repository and nothing beside it (``.ci/run`` proves it by running the suite
 in such a clone).  These tests read every file ``git ls-files`` lists and refuse:
 
-- references to a folder next to the repository (``../shared``, ``shared/docs``,
-  ``shared/peers``, ...), to this project's machine (``/work/...``) or to anybody's home
-  (``/root/...``, ``/home/...``, ``/Users/...``, a pyenv installation);
+- references to a folder next to the repository (the project's shared folder, its docs,
+  peers or seed), to this project's machine (its work folder) or to anybody's home folder
+  (root's, ``home``'s, a Mac's ``Users``, a pyenv installation), see ``FORBIDDEN``;
 - in Python files, ``Path(__file__).parents[k]`` climbing out of the repository.
 
 They also check that ``.ci/run`` runs the README's test command and that pytest does not
@@ -66,6 +66,11 @@ def test_no_tracked_file_names_a_path_outside_the_repository():
     assert not problems, "\n".join(problems)
 
 
+def test_the_climbing_pattern_catches_what_it_should():
+    assert [m.group(1) for m in PARENTS.finditer("ROOT = Path(__file__).resolve().parents[" + "3]")] == ["3"]
+    assert [m.group(1) for m in PARENTS.finditer("Path(__file__).parents[" + "1] / 'data'")] == ["1"]
+
+
 def test_no_python_file_climbs_out_of_the_repository():
     problems = []
     for path in tracked_files():
@@ -81,7 +86,7 @@ def test_no_python_file_climbs_out_of_the_repository():
 
 def test_the_patterns_catch_what_they_should():
     bad = [
-        "PEERS = Path(__file__).parents[3] / '" + SHARED + "' ; see ../" + SHARED + "/peers/planar",
+        "see ../" + SHARED + "/peers/planar",
         "see " + SHARED + "/docs/mathematics.md",
         "/" + "work/" + SHARED + "/seed/thesis.txt",
         "/" + "root/.cache/pip",
