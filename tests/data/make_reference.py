@@ -109,11 +109,9 @@ def surfaces_json(about: str, surfaces: dict) -> str:
 def polymake_cones(path: Path):
     """polymake's planar fan as a set of cones (sets of primitive rays modulo the lineality)."""
     sys.path.insert(0, str(DATA.parents[1]))
-    from hyperfan.numbers import primitive_integer_vector
-    from hyperfan.planar.formats import cone_sets_modulo, read_polymake_fan
+    from hyperfan.io import read_fan
 
-    rays, lineality, cones = read_polymake_fan(json.loads(path.read_text()))
-    return cone_sets_modulo(rays, cones, [primitive_integer_vector(v) for v in lineality])
+    return read_fan(path).cone_sets()
 
 
 def compare(out: Path) -> list[str]:
