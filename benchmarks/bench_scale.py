@@ -121,7 +121,7 @@ def run_one(surface_file: Path, mode: str, timeout: float) -> dict[str, object]:
         "command": " ".join(command[1:]),
         "wall_seconds": round(wall, 2),
         "cpu_seconds": round(usage.ru_utime + usage.ru_stime, 2),
-        "traversal_seconds": float(summary["time"].split()[0]),
+        "traversal_seconds": float(re.search(r"(?:^|, )traversal ([\d.]+) s", summary["time by phase"]).group(1)),
         "peak_rss_mib": round(usage.ru_maxrss / 1024, 1),
         "largest_worker_mib": float(worker.group(1)) if worker else None,
         "maximal_cones": int(summary["maximal cones"]),

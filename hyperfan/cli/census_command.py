@@ -28,14 +28,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     spec = read_spec(args.spec)
-
-    def progress(done: int, total: int) -> None:
-        if sys.stderr.isatty():
-            print(f"\r  {done}/{total} surfaces", end="", file=sys.stderr, flush=True)
-
-    rows = run_census(spec, jobs=args.jobs, progress=progress)
-    if sys.stderr.isatty():
-        print("\r" + " " * 30 + "\r", end="", file=sys.stderr, flush=True)
+    with args.phases.phase("census", "surfaces") as progress:
+        rows = run_census(spec, jobs=args.jobs, progress=progress)
     table = format_table(rows)
     print(table, end="")
     if args.output:

@@ -6,10 +6,9 @@ import argparse
 import os
 import shlex
 import sys
-import time
 
 from ..numbers import DEFAULT_BACKEND, available_backends
-from ..errors import FormatError
+from ..errors import FormatError, InternalError
 from ..secondary.fan_file import write_fan
 from ..secondary.traversal import secondary_fan
 from .fan_scale import add_scale_arguments, run_scale, uses_scale
@@ -40,24 +39,6 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     fan.set_defaults(func=run_fan)
 
 
-class Progress:
-    """A one-line progress display on a terminal; silent otherwise."""
-
-    def __init__(self, enabled: bool):
-        self.enabled = enabled
-        self.last = 0.0
-
-    def __call__(self, done: int, known: int) -> None:
-        now = time.monotonic()
-        if self.enabled and now - self.last > 0.2:
-            self.last = now
-            print(f"\r  {done} cones done, {known} found", end="", file=sys.stderr, flush=True)
-
-    def close(self) -> None:
-        if self.enabled and self.last:
-            print("\r" + " " * 40 + "\r", end="", file=sys.stderr, flush=True)
-
-
 def check_writable(path: str | None) -> None:
     """Refuse an output path that cannot be written, before any long computation."""
     if path is None:
@@ -70,22 +51,52 @@ def check_writable(path: str | None) -> None:
 
 
 def run_fan(args: argparse.Namespace) -> int:
+    phases = args.phases
     check_writable(args.output)
-    surface = read_surface(args.surface)
-    if surface.backend.name != args.arithmetic:
-        surface = surface.with_backend(args.arithmetic)
-    progress = Progress(sys.stderr.isatty() and not args.quiet)
+    with phases.phase("reading"):
+        surface = read_surface(args.surface)
+        if surface.backend.name != args.arithmetic:
+            surface = surface.with_backend(args.arithmetic)
     if uses_scale(args):
-        return run_scale(surface, args, progress)
-    try:
+        return run_scale(surface, args, phases)
+    with phases.phase("traversal", "cones", open_ended=True) as progress:
         fan = secondary_fan(surface, progress=progress, cross_every_facet=args.check)
-    finally:
-        progress.close()
-    for key, value in fan.summary().items():
-        print(f"{key + ':':32} {value}")
-    print(f"{'arithmetic:':32} {fan.surface.backend.name}")
+    with phases.phase("f-vector", "faces", open_ended=True) as progress:
+        fan.count_faces(progress)
+    with phases.phase("summary"):
+        lines = fan.summary()
+        del lines["time"]  # the traversal's alone: the phases' times below say it all
+        lines["arithmetic"] = fan.surface.backend.name
+        if args.check:
+            lines["check"] = check_report(fan)
     if args.output:
         command = "hyperfan fan " + " ".join(shlex.quote(a) for a in sys.argv[2:]) if len(sys.argv) > 2 else None
-        write_fan(fan, args.output, command=command)
-        print(f"{'written:':32} {args.output}")
+        with phases.phase("writing", "cones") as progress:
+            write_fan(fan, args.output, command=command, progress=progress)
+        lines["written"] = args.output
+    lines.update(phases.summary())
+    print_summary(lines)
     return 0
+
+
+def print_summary(lines: dict[str, object]) -> None:
+    """The summary of a fan command: one ``key: value`` line each, values aligned."""
+    for key, value in lines.items():
+        print(f"{key + ':':32} {value}")
+
+
+def check_report(fan) -> str:
+    """What ``--check`` checked and what it found (a failure is an InternalError before this)."""
+    interior = fan.interior_facets()
+    shared = sum(1 for cones in interior.values() if len(cones) == 2)
+    if shared != len(interior) or fan.crossings != 2 * len(interior):
+        raise InternalError(
+            f"--check: {fan.crossings} crossings for {len(interior)} interior facets ({shared} in two cones); "
+            "every interior facet should be crossed once from each of its two cones"
+        )
+    return (
+        f"passed: each of the {len(interior)} interior facets crossed from both of its cones "
+        f"({fan.crossings} crossings by the flip algorithm); every crossing arrived at a full-dimensional cone "
+        f"having that facet, on its other side, the cone the fan names; {len(fan.boundary_facets())} facets "
+        "in the orthant's boundary, not crossed"
+    )

@@ -67,7 +67,7 @@ def _print(key: str, value: object) -> None:
     print(f"{key + ':':32} {value}")
 
 
-def run_scale(surface, args: argparse.Namespace, progress) -> int:
+def run_scale(surface, args: argparse.Namespace, phases) -> int:
     if args.orbits and not args.symmetry:
         raise InputError("--orbits needs --symmetry")
     if args.resume and not args.checkpoint:
@@ -82,29 +82,30 @@ def run_scale(surface, args: argparse.Namespace, progress) -> int:
     command = "hyperfan fan " + " ".join(shlex.quote(a) for a in sys.argv[2:]) if len(sys.argv) > 2 else None
     streamed = bool(args.output) and args.output.endswith(".jsonl")
     if args.symmetry:
-        return _run_symmetric(surface, args, command, streamed, progress)
-    return _run_reverse_search(surface, args, command, streamed, progress)
+        return _run_symmetric(surface, args, command, streamed, phases)
+    return _run_reverse_search(surface, args, command, streamed, phases)
 
 
-def _write(fan, output: str | None, command: str | None, streamed: bool, root_point=()) -> None:
+def _write(fan, output: str | None, command: str | None, streamed: bool, phases, root_point=()) -> None:
     if not output:
         return
-    if streamed:
-        from ..secondary.fan_stream import write_stream
-        from ..secondary.reverse_search import records_of_fan
+    with phases.phase("writing", "cones") as progress:
+        if streamed:
+            from ..secondary.fan_stream import write_stream
+            from ..secondary.reverse_search import records_of_fan
 
-        write_stream(output, fan.surface, tuple(root_point), records_of_fan(fan))
-    else:
-        write_fan(fan, output, command=command)
+            write_stream(output, fan.surface, tuple(root_point), records_of_fan(fan))
+        else:
+            write_fan(fan, output, command=command, progress=progress)
     _print("written", output)
 
 
-def _run_reverse_search(surface, args: argparse.Namespace, command: str | None, streamed: bool, progress) -> int:
+def _run_reverse_search(surface, args: argparse.Namespace, command: str | None, streamed: bool, phases) -> int:
     from ..secondary.fan_stream import stream_summary
     from ..secondary.parallel import peak_memory_mib, run_reverse_search
 
     stream = args.output if (streamed and args.checkpoint) else None
-    try:
+    with phases.phase("traversal", "cones", open_ended=True) as progress:
         run = run_reverse_search(
             None if args.resume else surface,
             jobs=args.jobs,
@@ -116,20 +117,21 @@ def _run_reverse_search(surface, args: argparse.Namespace, command: str | None, 
             assemble=not stream,
             progress=progress,
         )
-    finally:
-        progress.close()
     if run.fan is not None:
+        with phases.phase("f-vector", "faces", open_ended=True) as progress:
+            run.fan.count_faces(progress)
         for key, value in run.fan.summary().items():
-            _print(key, value)
+            if key != "time":
+                _print(key, value)
     else:
-        summary = stream_summary(run.stream)
+        with phases.phase("f-vector"):
+            summary = stream_summary(run.stream)
         _print("punctures", run.surface.num_punctures)
         _print("genus", run.surface.genus)
         _print("edges", run.surface.num_edges)
         _print("maximal cones", summary["maximal cones"])
         _print("rays", summary["rays"])
         _print("f-vector", " ".join(map(str, summary["f_vector"])))
-        _print("time", f"{run.seconds:.2f} s")
     _print("arithmetic", run.surface.backend.name)
     where = {"serial": "in this process", "processes": f"{run.workers} processes"}.get(run.kind, f"dask, {run.workers} workers")
     _print("traversal", f"reverse search, {where}, {run.tasks} tasks" + (", resumed" if run.resumed else ""))
@@ -139,27 +141,36 @@ def _run_reverse_search(surface, args: argparse.Namespace, command: str | None, 
     workers = f" (largest worker {memory['largest child']} MiB)" if run.kind != "serial" else ""
     _print("peak memory", f"{memory['main']} MiB{workers}")
     if run.fan is not None:
-        _write(run.fan, args.output, command, streamed, run.root_point)
+        _write(run.fan, args.output, command, streamed, phases, run.root_point)
     elif args.output:
         _print("written", args.output)
     if args.checkpoint:
         _print("checkpoint", args.checkpoint)
+    _print_times(phases)
     return 0
 
 
-def _run_symmetric(surface, args: argparse.Namespace, command: str | None, streamed: bool, progress) -> int:
+def _print_times(phases) -> None:
+    for key, value in phases.summary().items():
+        _print(key, value)
+
+
+def _run_symmetric(surface, args: argparse.Namespace, command: str | None, streamed: bool, phases) -> int:
     from ..secondary.symmetry import symmetric_fan, write_orbits
 
-    try:
+    with phases.phase("traversal", "orbits", open_ended=True) as progress:
         result = symmetric_fan(surface, progress=progress)
-    finally:
-        progress.close()
+    with phases.phase("f-vector", "faces", open_ended=True) as progress:
+        result.fan.count_faces(progress)
     for key, value in result.summary().items():
-        _print(key, value)
+        if key != "time":
+            _print(key, value)
     if args.output:
         if args.orbits:
-            write_orbits(result, args.output, command=command)
+            with phases.phase("writing"):
+                write_orbits(result, args.output, command=command)
             _print("written", args.output)
         else:
-            _write(result.fan, args.output, command, streamed)
+            _write(result.fan, args.output, command, streamed, phases)
+    _print_times(phases)
     return 0

@@ -14,10 +14,14 @@ import importlib
 import os
 import sys
 import threading
+import time
 from typing import NoReturn, Sequence
 
 from .. import __version__
 from ..errors import HyperfanError, InputError
+from .progress import Phases
+
+STARTED = time.perf_counter()  # the console script's wall time counts from here (see Phases)
 
 COMMANDS = {
     "fan": "fan_command",
@@ -48,13 +52,21 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     return parser
 
 
-def main(argv: Sequence[str] | None = None) -> int:
+def main(argv: Sequence[str] | None = None, started: float | None = None) -> int:
+    """Run one command line; ``started`` is when the process started (the console script's
+    start, so that the summaries' total time is the wall time), else now.
+
+    Every command gets ``args.phases`` (:class:`~hyperfan.cli.progress.Phases`): the wall time
+    by phase, and on a terminal (standard error a tty, no ``--quiet``) a progress line for
+    every phase that runs longer than about 2 s, or ``HYPERFAN_PROGRESS_DELAY`` seconds)."""
     argv = sys.argv[1:] if argv is None else list(argv)
     parser = build_parser(next((a for a in argv if not a.startswith("-")), None))
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
         parser.print_help()
         return 2
+    quiet = getattr(args, "quiet", False)
+    args.phases = Phases(sys.stderr, enabled=not quiet and sys.stderr.isatty(), started=started, delay=_progress_delay())
     try:
         return int(args.func(args) or 0)
     except InputError as error:
@@ -68,6 +80,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 130
 
 
+CLOSED_PIPE_STATUS = 141  # 128 + SIGPIPE: what the shell reports for a C tool writing into a closed pipe
+
+
+def _progress_delay() -> float:
+    """Seconds a phase runs before it shows progress: 2, or ``HYPERFAN_PROGRESS_DELAY``."""
+    try:
+        return max(0.0, float(os.environ.get("HYPERFAN_PROGRESS_DELAY", "2")))
+    except ValueError:
+        return 2.0
+
+
 def run() -> NoReturn:
     """The console script and ``python -m hyperfan``: :func:`main`, then a quick exit.
 
@@ -76,18 +99,36 @@ def run() -> NoReturn:
     every object one by one: for the fan of a 10^5-cone surface, seconds spent returning
     memory the operating system takes back at once anyway.  So after flushing standard output
     and error the process ends with :func:`os._exit`, unless some other thread still runs
-    (then the ordinary exit waits for it) or flushing fails (then the ordinary exit reports
-    it).
+    (then the ordinary exit waits for it).
+
+    Output into a closed pipe (``hyperfan fan X | head -3``) ends quietly, for every command:
+    the reader has what it wanted, so the rest of the output is dropped (standard output goes
+    to the null device) and the status is 141, as for a tool stopped by ``SIGPIPE``.  Files the
+    command writes are not affected: they are written before or apart from standard output.
     """
-    status = main()
+    try:
+        status = main(started=STARTED)
+        sys.stdout.flush()
+    except BrokenPipeError:
+        status = _drop_closed_pipe()
+    try:
+        sys.stderr.flush()
+    except (BrokenPipeError, ValueError):
+        pass
     if threading.active_count() > 1:
         sys.exit(status)
-    try:
-        sys.stdout.flush()
-        sys.stderr.flush()
-    except (OSError, ValueError):  # a closed or broken pipe: let the ordinary exit deal with it
-        sys.exit(status)
     os._exit(status)
+
+
+def _drop_closed_pipe() -> int:
+    """Send what is still buffered for standard output to the null device, so that neither
+    this exit nor the interpreter's reports a broken pipe."""
+    null = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(null, sys.stdout.fileno())
+    finally:
+        os.close(null)
+    return CLOSED_PIPE_STATUS
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -9,7 +9,7 @@ import sys
 from ..planar.fan import secondary_fan
 from ..planar.formats import FAN_FORMATS, read_points, write_fan
 from ..planar.secondary_polytope import check_normal_fan
-from .fan_command import Progress
+from .fan_command import print_summary
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -31,22 +31,26 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run_planar(args: argparse.Namespace) -> int:
-    config = read_points(args.points)
-    progress = Progress(sys.stderr.isatty() and not args.quiet)
-    try:
+    phases = args.phases
+    with phases.phase("reading"):
+        config = read_points(args.points)
+    with phases.phase("traversal", "cones", open_ended=True) as progress:
         fan = secondary_fan(config, progress=progress)
-    finally:
-        progress.close()
-    for key, value in fan.summary().items():
-        print(f"{key + ':':32} {value}")
+    with phases.phase("f-vector"):
+        lines = fan.summary()
+    del lines["time"]  # the traversal's alone: the phases' times say it all
     status = 0
     if args.check:
-        check = check_normal_fan(fan)
+        with phases.phase("check"):
+            check = check_normal_fan(fan)
         verdict = "yes" if check.ok else f"NO, cones {list(check.mismatches)} differ"
-        print(f"{'normal fan of the secondary polytope:':32} {verdict} ({check.seconds:.2f} s)")
+        lines["normal fan of the secondary polytope"] = f"{verdict} ({check.seconds:.2f} s)"
         status = 0 if check.ok else 1
     if args.output:
         command = "hyperfan planar " + " ".join(shlex.quote(a) for a in sys.argv[2:]) if len(sys.argv) > 2 else None
-        write_fan(fan, args.output, args.format, command=command)
-        print(f"{'written:':32} {args.output} ({args.format})")
+        with phases.phase("writing"):
+            write_fan(fan, args.output, args.format, command=command)
+        lines["written"] = f"{args.output} ({args.format})"
+    lines.update(phases.summary())
+    print_summary(lines)
     return status

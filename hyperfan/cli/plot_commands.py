@@ -65,7 +65,8 @@ def run_plot(args: argparse.Namespace) -> int:
     from ..plot.fan_geometry import FanData
 
     suffix = _suffix(args.output, STATIC_SUFFIXES + (".html",))
-    data = FanData.read(args.fan)
+    with args.phases.phase("reading"):
+        data = FanData.read(args.fan)
     face: int | str = args.face
     if face != "all":
         try:
@@ -75,6 +76,9 @@ def run_plot(args: argparse.Namespace) -> int:
     if data.ambient_dim == 4 and face != "all" and not 0 <= face < 4:  # type: ignore[operator]
         raise InputError(f"--face must be one of the punctures 0..3 or 'all', not {face}")
     if suffix == ".html":
+        if data.planar:
+            raise InputError("the interactive 3D view (.html) is for fans of surfaces with four punctures; this is "
+                             "the fan of a planar point set (drawn as its dual graph): write a .png, .svg or .pdf")
         if data.ambient_dim != 4:
             raise InputError(
                 f"the interactive 3D view (.html) is for fans of surfaces with four punctures; this fan has "
@@ -84,13 +88,18 @@ def run_plot(args: argparse.Namespace) -> int:
             raise InputError(f"--shrink must be in (0, 1], not {args.shrink}")
         from ..plot.fan3d import write_fan_html
 
-        write_fan_html(data, args.output, shrink=args.shrink, title=args.title)
+        with args.phases.phase("plot"):
+            write_fan_html(data, args.output, shrink=args.shrink, title=args.title)
         print(f"3D view of {len(data.cones)} maximal cones written: {args.output} (self-contained HTML)")
         return 0
     from ..plot.fan_pictures import plot_fan
 
-    picture = plot_fan(data, args.output, flips=args.flips, labels=not args.no_labels,
-                       triangulations=args.triangulations, face=face, title=args.title)
+    with args.phases.phase("plot", "steps") as progress:  # drawing, then writing the file
+        picture = plot_fan(data, flips=args.flips, labels=not args.no_labels,
+                           triangulations=args.triangulations, face=face, title=args.title)
+        progress(1, 2)
+        picture.save(args.output)
+        progress(2, 2)
     marks = sum(1 for m in picture.facet_marks if m != "1")
     print(f"{picture.kind} of {len(data.cones)} maximal cones written: {args.output} "
           f"({picture.segments} segments, {len(picture.facet_marks)} facet marks, {marks} not 1)")

@@ -47,9 +47,11 @@ def read_any_fan(path: str) -> FanFile:
 
 
 def run_verify(args: argparse.Namespace) -> int:
-    fan_file = read_any_fan(args.fan)
+    with args.phases.phase("reading"):
+        fan_file = read_any_fan(args.fan)
     support = fan_file.support if args.support is None else args.support
-    report = verify(fan_file.fan, support=None if support == "none" else support)
+    with args.phases.phase("verify", "checks") as progress:
+        report = verify(fan_file.fan, support=None if support == "none" else support, progress=progress)
     if args.json:
         print(json.dumps(report.to_data(), indent=1))
     else:
@@ -58,7 +60,8 @@ def run_verify(args: argparse.Namespace) -> int:
 
 
 def run_polytopal(args: argparse.Namespace) -> int:
-    fan = read_any_fan(args.fan).fan
+    with args.phases.phase("reading"):
+        fan = read_any_fan(args.fan).fan
     if args.check:
         try:
             data = json.loads(Path(args.check).read_text())
@@ -69,7 +72,8 @@ def run_polytopal(args: argparse.Namespace) -> int:
         proved = check_certificate(fan, data)
         print(proved)
         return 0 if data.get("polytopal") is True else 1
-    result = polytopality(fan)
+    with args.phases.phase("polytopal", "steps") as progress:
+        result = polytopality(fan, progress=progress)
     if result.polytopal:
         print(f"polytopal: the inner normal fan of a polyhedron with {len(fan)} vertices (heights checked exactly)")
     elif result.reason == "not polytopal":

@@ -39,7 +39,7 @@ import math
 import time
 from collections import deque
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from typing import Any
 
 from ..cached import cached_property
 from ..errors import InternalError
@@ -52,11 +52,11 @@ from .double_description import pointed_cone_rays
 from .lower_hull import PerturbedHeights, lower_hull_triangulation
 from .points import PointConfiguration
 from .triangulation import Triangulation, sparse_to_dense
+from ..progress import ProgressCallback
 
 __all__ = ["PlanarFacet", "PlanarCone", "PlanarFan", "secondary_fan", "quotient_cone"]
 
 IntVector = tuple[int, ...]
-ProgressCallback = Callable[[int, int], None]
 
 
 @dataclass(frozen=True)

@@ -29,6 +29,7 @@ from typing import Any, Iterable, Sequence
 
 from .. import __version__
 from ..errors import FormatError, NumberError, PointConfigurationError
+from ..files import written
 from ..numbers import format_rational, primitive_integer_vector
 from ..numbers.linalg import kernel, project_orthogonally
 from .fan import PlanarFan
@@ -205,16 +206,13 @@ def write_fan(fan: PlanarFan, path: str | Path, format: str = "hyperfan", comman
     """Write the fan file atomically (a temporary file renamed into place)."""
     if format not in FAN_FORMATS:
         raise FormatError(f"unknown fan format {format!r}; choose one of {', '.join(FAN_FORMATS)}")
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    with tmp.open("w") as handle:
+    with written(path) as handle:
         if format == "gfan":
             handle.write(fan_to_gfan(fan))
         else:
             data = fan_to_data(fan, command) if format == "hyperfan" else fan_to_polymake(fan)
             json.dump(data, handle, separators=(",", ":"))
             handle.write("\n")
-    tmp.replace(path)
 
 
 # -- the peers' answers in ---------------------------------------------------------------------

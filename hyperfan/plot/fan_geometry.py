@@ -170,6 +170,9 @@ class FanData:
             raise FormatError(f"fan file is missing or has a malformed key: {error}") from None
         self.f_vector: tuple[int, ...] = tuple(data.get("f_vector", ()))
         self.surface: dict | None = data.get("surface")
+        # a planar point set's fan (hyperfan planar): complete, with a lineality space, and every
+        # wall crossed by one bistellar flip (its circuit) instead of weakly Delaunay edges
+        self.planar: bool = data.get("kind") == "planar"
         self.labels = cone_letters(len(self.cones))
 
     @classmethod
@@ -210,11 +213,16 @@ class FanData:
         self.__dict__["_interior"] = result
         return result
 
+    def flips_across(self, facet: dict) -> int:
+        """The number of flips a facet record says crossing it takes: the edges weakly Delaunay
+        on it (surfaces), or the one bistellar flip along its circuit (planar fans)."""
+        return 1 if self.planar else len(facet["weakly_delaunay"])
+
     def facet_flip_counts(self) -> dict[frozenset[int], tuple[int, ...]]:
         """For each interior facet, the number of edges weakly Delaunay on it as seen from each
         of its cones (sorted by cone index)."""
         return {
-            rays: tuple(len(f["weakly_delaunay"]) for _, f in sorted(sides, key=lambda s: s[0]))
+            rays: tuple(self.flips_across(f) for _, f in sorted(sides, key=lambda s: s[0]))
             for rays, sides in self.interior_facets().items()
         }
 
@@ -225,13 +233,15 @@ class FanData:
         for rays, sides in self.interior_facets().items():
             cones = sorted({c for c, _ in sides})
             if len(cones) == 2:
-                edges.append((cones[0], cones[1], max(len(f["weakly_delaunay"]) for _, f in sides)))
+                edges.append((cones[0], cones[1], max(self.flips_across(f) for _, f in sides)))
         return sorted(edges)
 
     def triangulation_text(self, cone: int) -> str:
         tri = self.cones[cone].triangulation
         if not tri:
             return "?"
+        if self.planar:  # a list of triangles of point indices
+            return " ".join("(" + ",".join(map(str, triangle)) + ")" for triangle in tri)
         text = tri.get("triangulation", "?")
         removed = self.cones[cone].removed_edges
         if removed:

@@ -101,7 +101,9 @@ def plot_fan(
     data = FanData.coerce(fan)
     n = data.ambient_dim
     heading = _title(data) if title is None else title
-    if n == 3:
+    if data.planar:  # its cones live modulo the lineality space: no section by the simplex
+        picture = _dual_graph(data, flips, labels, triangulations, heading)
+    elif n == 3:
         picture = _section_triangle(data, flips, labels, triangulations, heading)
     elif n == 4:
         picture = _projections(data, flips, labels, face, heading)
@@ -206,7 +208,7 @@ def _marks_on_both_sides(ax, data: FanData, rays, p0, p1, picture: FanPicture | 
         nx, ny = -(p1[1] - p0[1]) / length, (p1[0] - p0[0]) / length
         if (cx - mx) * nx + (cy - my) * ny < 0:
             nx, ny = -nx, -ny
-        count = len(facet["weakly_delaunay"])
+        count = data.flips_across(facet)
         offset = min(0.028 / magnification, 0.25 * length)
         _mark(ax, mx + offset * nx, my + offset * ny, str(count), count > 1,
               size=max(3.5, min(6.0, 50 * magnification * length)))
@@ -377,8 +379,9 @@ def _dual_graph(data: FanData, flips: str, labels: bool, triangulations: bool, h
             picture.cone_labels.append(data.labels[index])
     ax.set_aspect("equal")
     ax.axis("off")
-    ax.set_title(heading + f"\ndual graph of the maximal cones ({data.ambient_dim} punctures): "
-                 "squares touch the orthant's boundary", fontsize=8)
+    where = (f"{data.ambient_dim} points)" if data.planar
+             else f"{data.ambient_dim} punctures): squares touch the orthant's boundary")
+    ax.set_title(heading + f"\ndual graph of the maximal cones ({where}", fontsize=8)
     if triangulations:
         picture.key = [f"{data.labels[i]}: {data.triangulation_text(i)}" for i in range(len(data.cones))]
     return picture

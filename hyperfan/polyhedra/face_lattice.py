@@ -20,6 +20,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Iterable
 
+from ..progress import ProgressCallback
+
 __all__ = ["FaceLattice", "bit_indices", "build_face_lattice", "cone_faces", "fan_faces", "fan_f_vector"]
 
 
@@ -123,13 +125,23 @@ def fan_faces(
     return dims, below_of
 
 
-def fan_f_vector(cones: Iterable[tuple[Iterable[int], int, Iterable[Iterable[int]]]], bottom_dim: int, lowest: int) -> dict[int, int]:
+def fan_f_vector(
+    cones: Iterable[tuple[Iterable[int], int, Iterable[Iterable[int]]]],
+    bottom_dim: int,
+    lowest: int,
+    progress: ProgressCallback | None = None,
+) -> dict[int, int]:
     """The number of faces of each dimension ``>= lowest`` (see :func:`fan_faces`), holding
-    only two dimensions' faces at a time: what a fan of 10^5 cones and 10^7 faces needs."""
-    return _walk_faces(cones, bottom_dim, lowest, None, False)
+    only two dimensions' faces at a time: what a fan of 10^5 cones and 10^7 faces needs.
+    ``progress(faces done, faces known)`` is called every few thousand faces; the faces of a
+    dimension become known as the one above is worked through, so the total grows."""
+    return _walk_faces(cones, bottom_dim, lowest, None, False, progress)
 
 
-def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool) -> dict[int, int]:
+PROGRESS_STEP = 4096  # faces between two progress reports
+
+
+def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool, progress=None) -> dict[int, int]:
     # A face is named by the sorted tuple of its global ray indices and worked on as a mask
     # over the rays of one cone containing it, its host, whose rays are kept sorted so that the
     # name of a sub-face is read off its mask.  (Bit masks over all rays as names are quicker on
@@ -152,12 +164,16 @@ def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool)
             hosts.append((ids, masks))
             level[ids] = (len(hosts) - 1, (1 << len(ids)) - 1)
     counts: dict[int, int] = {}
+    done = 0
     for dim in range(max(pending, default=lowest), lowest - 1, -1):
         level = pending.pop(dim, {})
         if level:
             counts[dim] = len(level)
         following = pending.setdefault(dim - 1, {})
         for face, (host, mask) in level.items():
+            done += 1
+            if progress is not None and done % PROGRESS_STEP == 0:
+                progress(done, sum(counts.values()) + len(following))
             if dim == lowest:
                 if visit is not None:
                     visit(face, dim, None)
@@ -191,6 +207,8 @@ def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool)
                     children.append(child)
             if visit is not None:
                 visit(face, dim, children if with_children else None)
+    if progress is not None:
+        progress(done, done)
     return counts
 
 

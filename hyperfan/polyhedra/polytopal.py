@@ -46,6 +46,7 @@ from typing import Any, Optional
 from ..errors import CertificateError, InternalError
 from ..numbers import dot, format_rational, get_backend, parse_rational, primitive_integer_vector, to_fraction
 from ..numbers.linalg import canonical_basis, kernel, products, project_orthogonally, rank, solve
+from ..progress import ProgressCallback, no_progress
 from . import cdd_adapter
 from .cone import Cone
 from .fan import Fan
@@ -173,10 +174,16 @@ def piecewise_linear_basis(fan: Fan, gauge: bool = False) -> tuple[tuple[int, ..
     return kernel(rows, n) if rows else kernel([], n)
 
 
-def polytopality(fan: Fan) -> Polytopality:
-    """Decide exactly whether ``fan`` is the inner normal fan of a polyhedron."""
+POLYTOPALITY_STEPS = 4  # verify, walls and basis, the linear program, the answer: for progress reports
+
+
+def polytopality(fan: Fan, progress: ProgressCallback | None = None) -> Polytopality:
+    """Decide exactly whether ``fan`` is the inner normal fan of a polyhedron;
+    ``progress(steps done, POLYTOPALITY_STEPS)`` is called as it goes."""
+    step = progress or no_progress
     hull = fan.convex_hull()
     report = verify(fan, support=hull)
+    step(1, POLYTOPALITY_STEPS)
     if not report.is_valid:
         if verify(fan, support=None).is_valid:
             return Polytopality(fan, NON_CONVEX, report, hull)
@@ -192,9 +199,11 @@ def polytopality(fan: Fan) -> Polytopality:
     k = len(basis)
     rows = [[0, *(-x for x in jump), -1] for jump in jumps]
     rows.append([1] + [0] * k + [-1])
+    step(2, POLYTOPALITY_STEPS)
     status, value, point = cdd_adapter.linear_program(rows, [0] * (k + 1) + [1], maximize=True)
     if status != "optimal" or value is None or point is None:
         raise InternalError(f"the polytopality LP ended with status {status}")
+    step(3, POLYTOPALITY_STEPS)
     if value > 0:
         values = [sum((point[j] * b[r] for j, b in enumerate(basis) if b[r]), get_backend().zero) for r in range(n)]
         heights = _heights(fan, hull, values)

@@ -87,6 +87,7 @@ from typing import Any, Iterable, Optional, Sequence
 from ..errors import InputError
 from ..numbers import dot
 from ..numbers.linalg import IntegerMatrix
+from ..progress import ProgressCallback, no_progress
 from .cone import Cone
 from .fan import Fan
 
@@ -367,9 +368,14 @@ class _Checker:
                     self.pair(i, j)
 
 
-def verify(fan: Fan, support: Any = None) -> Report:
+VERIFY_STEPS = 4  # the checks of verify(), for its progress reports
+
+
+def verify(fan: Fan, support: Any = None, progress: ProgressCallback | None = None) -> Report:
     """Check exactly that ``fan`` is a fan and, unless ``support`` is ``None``, that its support
-    is ``support`` (see the module docstring for the method and its proof)."""
+    is ``support`` (see the module docstring for the method and its proof).
+    ``progress(steps done, VERIFY_STEPS)`` is called as the checks go on."""
+    step = progress or no_progress
     target = support_cone(support, fan.ambient_dim)
     check = _Checker(fan)
     cones = fan.maximal_cones
@@ -390,6 +396,7 @@ def verify(fan: Fan, support: Any = None) -> Report:
                 check.add(OUTSIDE, (k,), outside, f"cone {k} {check.rays_text(k)} contains {list(outside)}, which is not in the support")
                 continue
         active.append(k)
+    step(1, VERIFY_STEPS)
     method = "facet matching"
     if target is not None:
         top = [k for k in active if cones[k].dim == target.dim]
@@ -399,10 +406,13 @@ def verify(fan: Fan, support: Any = None) -> Report:
             check.add(GAP, (), point, f"no cone has the support's dimension {target.dim}; {list(point)} is not covered")
         else:
             check.facet_matching(top, target, low)
+            step(2, VERIFY_STEPS)
             check.generic_point(top)
+            step(3, VERIFY_STEPS)
             check.lower(low, top)
     elif active:
         method = _verify_without_support(check, active)
+    step(VERIFY_STEPS, VERIFY_STEPS)
     return Report(_describe(support, target), method, len(cones), tuple(check.found))
 
 

@@ -28,6 +28,8 @@ from typing import Any
 
 from .. import __version__
 from ..errors import FormatError
+from ..files import written
+from ..progress import ProgressCallback, every
 from ..surface.formats import from_data, to_data
 from .traversal import SurfaceFan, format_cycle
 
@@ -36,9 +38,13 @@ FORMAT = "hyperfan-fan/1"
 __all__ = ["FORMAT", "fan_to_data", "write_fan", "read_fan_data", "surface_of"]
 
 
-def fan_to_data(fan: SurfaceFan, command: str | None = None) -> dict[str, Any]:
+def fan_to_data(fan: SurfaceFan, command: str | None = None, progress: ProgressCallback | None = None) -> dict[str, Any]:
+    """The fan file's data; ``progress(cones done, cones)`` is called as the cones are converted."""
     cones = []
-    for c in fan.maximal_cones:
+    report = every(progress, 64)
+    for done, c in enumerate(fan.maximal_cones, 1):
+        if report is not None:
+            report(done, len(fan.maximal_cones))
         cones.append(
             {
                 "rays": sorted(c.ray_indices),
@@ -72,17 +78,13 @@ def fan_to_data(fan: SurfaceFan, command: str | None = None) -> dict[str, Any]:
     }
 
 
-def write_fan(fan: SurfaceFan, path: str | Path, command: str | None = None) -> None:
-    """Write the fan file atomically (a temporary file renamed into place)."""
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    try:
-        with tmp.open("w") as handle:
-            json.dump(fan_to_data(fan, command), handle, separators=(",", ":"))
-            handle.write("\n")
-        tmp.replace(path)
-    except OSError as error:
-        raise FormatError(f"cannot write {path}: {error.strerror}") from None
+def write_fan(fan: SurfaceFan, path: str | Path, command: str | None = None, progress: ProgressCallback | None = None) -> None:
+    """Write the fan file atomically (a temporary file renamed into place); ``progress`` as for
+    :func:`fan_to_data`."""
+    data = fan_to_data(fan, command, progress)
+    with written(path) as handle:
+        json.dump(data, handle, separators=(",", ":"))
+        handle.write("\n")
 
 
 def read_fan_data(path: str | Path) -> dict[str, Any]:

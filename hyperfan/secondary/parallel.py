@@ -38,7 +38,7 @@ import time
 from collections import deque
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Optional
+from typing import Any, Optional
 
 from ..errors import InputError
 from ..surface.formats import from_data, to_data
@@ -47,10 +47,9 @@ from .checkpoint import State, read_state, stream_path_of, write_state
 from .fan_stream import dump_line, fan_from_stream, header
 from .reverse_search import ConeRecord, assemble_fan, explore_task, root_of
 from .traversal import SurfaceFan
+from ..progress import ProgressCallback
 
 __all__ = ["RunResult", "run_reverse_search", "peak_memory_mib"]
-
-ProgressCallback = Callable[[int, int], None]
 
 
 def peak_memory_mib() -> dict[str, float]:

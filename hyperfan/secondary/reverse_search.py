@@ -71,7 +71,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Any, Callable, Iterable, Optional, Sequence
+from typing import Any, Iterable, Optional, Sequence
 
 from ..errors import InternalError
 from ..numbers import dot
@@ -81,6 +81,7 @@ from ..numbers import get_backend
 from ..surface.triangulation import DecoratedTriangulation, parse_cycles
 from .traversal import FanCone, FanFacet, SurfaceFan, first_maximal_cone
 from .triangulation_cone import TriangulationCone
+from ..progress import ProgressCallback
 
 __all__ = [
     "root_of",
@@ -292,9 +293,6 @@ def explore_task(payload: tuple[Task, IntVector, int | None, bool, str]) -> tupl
     roots, q, budget, inspect, backend = payload
     records, left = explore(roots, q, budget, inspect, backend)
     return [r.to_json() for r in records], left
-
-
-ProgressCallback = Callable[[int, int], None]
 
 
 def reverse_search_fan(surface: DecoratedTriangulation, progress: ProgressCallback | None = None) -> SurfaceFan:

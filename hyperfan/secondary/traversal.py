@@ -26,7 +26,7 @@ from __future__ import annotations
 import time
 from collections import deque
 from dataclasses import dataclass, field
-from typing import Callable, NamedTuple, Optional
+from typing import NamedTuple, Optional
 
 from ..cached import cached_property
 from ..errors import InternalError
@@ -36,6 +36,7 @@ from ..polyhedra.face_lattice import bit_indices, fan_f_vector, fan_faces
 from ..surface.delaunay import PerturbedWeight, flip_to_delaunay
 from ..surface.triangulation import DecoratedTriangulation, half_edge_label
 from .triangulation_cone import TriangulationCone
+from ..progress import ProgressCallback
 
 __all__ = ["FanFacet", "FanCone", "SurfaceFan", "secondary_fan", "first_maximal_cone"]
 
@@ -109,11 +110,13 @@ class SurfaceFan:
     the input surface's.
     """
 
-    def __init__(self, surface: DecoratedTriangulation, rays: list[IntVector], cones: list[FanCone], seconds: float):
+    def __init__(self, surface: DecoratedTriangulation, rays: list[IntVector], cones: list[FanCone], seconds: float,
+                 crossings: int | None = None):
         self.surface = surface
         self.rays = rays
         self.maximal_cones = cones
         self.seconds = seconds
+        self.crossings = crossings  # facets crossed by the flip algorithm (and checked), if known
 
     @property
     def ambient_dim(self) -> int:
@@ -130,14 +133,23 @@ class SurfaceFan:
     def f_vector(self) -> tuple[int, ...]:
         """Numbers of cones of dimension 1, 2, ..., n (the zero cone left out, as polymake does),
         counted without holding every face (:func:`fan_f_vector`)."""
+        return self.count_faces()
+
+    def count_faces(self, progress: ProgressCallback | None = None) -> tuple[int, ...]:
+        """:attr:`f_vector`, computed now (once) with ``progress(faces done, faces known)``."""
+        if "f_vector" in self.__dict__:
+            return self.__dict__["f_vector"]
         if "faces" in self.__dict__:
             counts = [0] * self.ambient_dim
             for dim in self.faces.values():
                 counts[dim - 1] += 1
-            return tuple(counts)
-        with paused_garbage_collector():
-            by_dim = fan_f_vector(self._cones_for_faces(), 0, 1)
-        return tuple(by_dim.get(d, 0) for d in range(1, self.ambient_dim + 1))
+            result = tuple(counts)
+        else:
+            with paused_garbage_collector():
+                by_dim = fan_f_vector(self._cones_for_faces(), 0, 1, progress)
+            result = tuple(by_dim.get(d, 0) for d in range(1, self.ambient_dim + 1))
+        self.__dict__["f_vector"] = result
+        return result
 
     def _cones_for_faces(self):
         return ((c.ray_indices, self.ambient_dim, [f.rays for f in c.facets]) for c in self.maximal_cones)
@@ -199,9 +211,6 @@ def first_maximal_cone(surface: DecoratedTriangulation) -> DecoratedTriangulatio
     return start
 
 
-ProgressCallback = Callable[[int, int], None]
-
-
 def secondary_fan(
     surface: DecoratedTriangulation, progress: ProgressCallback | None = None, cross_every_facet: bool = False
 ) -> SurfaceFan:
@@ -212,7 +221,8 @@ def secondary_fan(
     every interior facet of a fan lies in exactly two maximal cones.  So a fan with ``N``
     maximal cones costs ``N - 1`` crossings.  ``cross_every_facet=True`` crosses every
     interior facet anyway and checks that it arrives where the fan structure says (slower;
-    a self-test).  ``progress(done, known)`` is called after each maximal cone.
+    a self-test; :attr:`SurfaceFan.crossings` counts them).  ``progress(done, known)`` is
+    called after each maximal cone (``known`` grows as cones are found).
     """
     with paused_garbage_collector():
         return _secondary_fan(surface, progress, cross_every_facet)
@@ -252,6 +262,7 @@ def _secondary_fan(surface: DecoratedTriangulation, progress: ProgressCallback |
 
     discover(start)
     facets: list[list[FanFacet]] = []
+    crossings = 0
     while queue:
         current = queue.popleft()
         tc = found[current]
@@ -268,6 +279,7 @@ def _secondary_fan(surface: DecoratedTriangulation, progress: ProgressCallback |
                 records.append(FanFacet(rays, normal, others[0], weak))  # crossed from the other side
                 continue
             other, flips = tc.cross(i)
+            crossings += 1
             key = other.cone.key
             if key in index_of:
                 neighbour = index_of[key]
@@ -286,7 +298,9 @@ def _secondary_fan(surface: DecoratedTriangulation, progress: ProgressCallback |
             progress(len(facets), len(found))
     owners.clear()
     index_of.clear()
-    return _canonical_fan(surface, found, ray_lists, facets, ray_index, time.perf_counter() - started)
+    fan = _canonical_fan(surface, found, ray_lists, facets, ray_index, time.perf_counter() - started)
+    fan.crossings = crossings
+    return fan
 
 
 def _canonical_fan(surface, found, ray_lists, facets, ray_index, seconds) -> SurfaceFan:

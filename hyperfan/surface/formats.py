@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from ..errors import FormatError, InputError, LengthError, TriangulationError
+from ..files import written
 from ..numbers import format_rational, parse_rational
 from .triangulation import DecoratedTriangulation, half_edge_label
 
@@ -98,10 +99,9 @@ def read_surface(path: str | Path, backend: Any = None) -> DecoratedTriangulatio
 
 def write_surface(t: DecoratedTriangulation, path: str | Path, fmt: str = "hyperfan") -> None:
     """Write ``t`` (atomically: a temporary file renamed into place)."""
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(dumps(t, fmt))
-    tmp.replace(path)
+    text = dumps(t, fmt)
+    with written(path) as handle:
+        handle.write(text)
 
 
 # -- hyperfan -------------------------------------------------------------------------------

@@ -10,14 +10,17 @@ from __future__ import annotations
 import json
 import os
 import pty
+import re
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
 
 from hyperfan.cli.main import main
 from hyperfan.secondary.fan_file import read_fan_data, surface_of
+from hyperfan.secondary.traversal import secondary_fan
 from hyperfan.surface.formats import read_surface, to_data
 from hyperfan.surface.library import tetrahedron
 
@@ -83,8 +86,37 @@ def test_check_gives_the_same_summary(capsys):
     plain = summary(capsys.readouterr().out)
     assert main(["fan", path, "--quiet", "--check"]) == 0
     checked = summary(capsys.readouterr().out)
-    plain.pop("time"), checked.pop("time")
+    for key in ("time", "time by phase"):
+        plain.pop(key), checked.pop(key)
+    report = checked.pop("check")
     assert checked == plain
+    # what --check checked and found (issue 13: it said nothing): every interior facet, from both sides
+    fan = secondary_fan(read_surface(path), cross_every_facet=True)
+    interior = len(fan.interior_facets())
+    assert report.startswith("passed: ")
+    assert f"each of the {interior} interior facets crossed from both of its cones ({2 * interior} crossings" in report
+    assert f"{len(fan.boundary_facets())} facets in the orthant's boundary" in report
+    assert fan.crossings == 2 * interior
+    assert secondary_fan(read_surface(path)).crossings == len(fan.maximal_cones) - 1  # N - 1 without --check
+
+
+def test_time_by_phase_adds_up_to_the_wall_time(tmp_path):
+    """Issue 13: the summary's time left out the f-vector and the writing.  Now the total is the
+    process's wall time (less the interpreter's start) and the phases add up to it."""
+    started = time.perf_counter()
+    done = run("fan", str(EXAMPLES / "sphere5.json"), "-o", str(tmp_path / "fan.json"))
+    wall = time.perf_counter() - started
+    assert done.returncode == 0, done.stderr
+    fields = summary(done.stdout)
+    total = float(fields["time"].removesuffix(" s"))
+    phases = dict(part.rsplit(" ", 2)[:2] for part in fields["time by phase"].split(", "))
+    assert list(phases) == ["start-up", "reading", "traversal", "f-vector", "summary", "writing"]
+    assert abs(sum(map(float, phases.values())) - total) <= 0.01 * len(phases)  # rounding to 0.01 s each
+    interpreter = time.perf_counter()
+    subprocess.run([sys.executable, "-c", "import hyperfan"], check=True, timeout=60)
+    interpreter = time.perf_counter() - interpreter
+    assert total <= wall
+    assert wall - total <= 2 * interpreter + 0.5, (wall, total, interpreter)
 
 
 def test_output_file(tmp_path, capsys):
@@ -167,31 +199,45 @@ def test_help():
     assert "-o" in done.stdout and "hyperfan-fan/1" in done.stdout
 
 
-def test_progress_on_a_terminal():
-    """On a terminal the command shows progress on stderr (and clears it); --quiet silences it."""
+def stderr_on_a_terminal(*args: str, delay: str = "0") -> tuple[int, str]:
+    """Run ``python -m hyperfan ARGS`` with standard error a terminal (a pty); its status and
+    what the terminal got.  ``delay``: HYPERFAN_PROGRESS_DELAY (0: show every phase)."""
+    master, slave = pty.openpty()
+    try:
+        done = subprocess.run(
+            [sys.executable, "-m", "hyperfan", *args],
+            stdout=subprocess.PIPE, stderr=slave, timeout=120, env={**os.environ, "HYPERFAN_PROGRESS_DELAY": delay},
+        )  # fmt: skip
+        os.close(slave)
+        chunks = []
+        while True:
+            try:
+                chunk = os.read(master, 4096)
+            except OSError:  # the terminal is closed once everything was read
+                break
+            if not chunk:
+                break
+            chunks.append(chunk)
+        return done.returncode, b"".join(chunks).decode()
+    finally:
+        os.close(master)
 
-    def stderr_on_a_terminal(*args: str) -> tuple[int, str]:
-        master, slave = pty.openpty()
-        try:
-            done = subprocess.run(
-                [sys.executable, "-m", "hyperfan", "fan", str(EXAMPLES / "tetrahedron.json"), *args],
-                stdout=subprocess.PIPE, stderr=slave, timeout=120,
-            )  # fmt: skip
-            os.close(slave)
-            chunks = []
-            while True:
-                try:
-                    chunk = os.read(master, 4096)
-                except OSError:  # the terminal is closed once everything was read
-                    break
-                if not chunk:
-                    break
-                chunks.append(chunk)
-            return done.returncode, b"".join(chunks).decode()
-        finally:
-            os.close(master)
 
-    status, text = stderr_on_a_terminal()
-    assert status == 0 and "cones done" in text
-    status, text = stderr_on_a_terminal("--quiet")
-    assert status == 0 and "cones done" not in text
+def test_progress_on_a_terminal(tmp_path):
+    """On a terminal every phase shows a progress line with a rate and the time left (here from
+    the start: HYPERFAN_PROGRESS_DELAY=0), cleared at the end; --quiet silences it; the default
+    delay of 2 s keeps a quick run silent."""
+    fan = str(tmp_path / "fan.json")
+    status, text = stderr_on_a_terminal("fan", str(EXAMPLES / "sphere5.json"), "-o", fan)
+    assert status == 0
+    lines = [line.strip() for line in text.split("\r") if line.strip()]
+    assert any(re.fullmatch(r"traversal: \d+ of \d+ cones found so far, [\d.]+ cones/s(, at least .+ left)?", line)
+               for line in lines), lines  # fmt: skip
+    assert any(re.fullmatch(r"writing: \d+/\d+ cones, [\d.]+ cones/s(, about .+ left)?", line) for line in lines), lines
+    assert text.endswith("\r"), "the last progress line is cleared"
+    status, text = stderr_on_a_terminal("verify", fan)
+    assert status == 0 and "verify: 4/4 checks" in text
+    status, text = stderr_on_a_terminal("fan", str(EXAMPLES / "sphere5.json"), "--quiet")
+    assert status == 0 and text == ""
+    status, text = stderr_on_a_terminal("fan", str(EXAMPLES / "tetrahedron.json"), delay="2")
+    assert status == 0 and text == ""

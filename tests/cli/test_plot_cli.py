@@ -55,6 +55,30 @@ def test_plot_four_punctures(fan_files, tmp_path, capsys):
     assert "dual graph" in capsys.readouterr().out
 
 
+@pytest.mark.parametrize("points, walls", [
+    ("0 0\n2 0\n0 2\n2 2\n1 1\n", 3),  # square and centre: a complete fan of 3 rays (mod lineality), 3 walls
+    ("0 0\n1 0\n0 1\n1 1\n", 1),  # square: two triangulations, one wall
+    ("0 0\n1 0\n0 1\n", 0),  # triangle: one cone
+])
+def test_plot_planar_fan(tmp_path, capsys, points, walls):
+    """Issue 13: 'hyperfan plot' of a planar fan ended in KeyError: 'weakly_delaunay'.  It draws the
+    dual graph; each wall is one bistellar flip, so every mark is 1."""
+    _need("matplotlib")
+    (tmp_path / "points.txt").write_text(points)
+    fan = tmp_path / "fan.json"
+    assert main(["planar", str(tmp_path / "points.txt"), "-o", str(fan), "--quiet"]) == 0
+    cones = int(json.loads(fan.read_text())["regular_triangulations"])
+    capsys.readouterr()
+    picture = tmp_path / "fan.png"
+    assert main(["plot", str(fan), "-o", str(picture), "--triangulations"]) == 0
+    out = capsys.readouterr().out
+    assert f"dual graph of {cones} maximal cones written" in out
+    assert f"({walls} segments, {walls} facet marks, 0 not 1)" in out
+    assert picture.stat().st_size > 1000
+    assert main(["plot", str(fan), "-o", str(tmp_path / "fan.html")]) == 2
+    assert "planar point set" in capsys.readouterr().err
+
+
 @pytest.mark.parametrize("arguments,message", [
     (["-o", "fan.gif"], "must end in"),
     (["-o", "fan.html"], "four punctures"),
