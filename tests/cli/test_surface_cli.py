@@ -170,7 +170,8 @@ def test_the_quick_exit_loses_no_output(tmp_path):
     out = tmp_path / "fan.json"
     result = run("fan", str(EXAMPLES / "tetrahedron.json"), "-o", str(out))
     assert result.returncode == 0
-    assert result.stdout.splitlines()[-1].startswith("written:") and "maximal cones:" in result.stdout
+    assert result.stdout.splitlines()[-1].startswith("time by phase:") and "maximal cones:" in result.stdout
+    assert f"written:                         {out}" in result.stdout
     assert json.loads(out.read_text())["format"] == "hyperfan-fan/1"
     piped = subprocess.run(
         f"{shlex.quote(sys.executable)} -m hyperfan fan {shlex.quote(str(EXAMPLES / 'sphere5.json'))} | head -c 100000",
