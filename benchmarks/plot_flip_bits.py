@@ -10,7 +10,7 @@ Python's integers (fraction; sympy, whose rationals are Python-level objects ove
 or gmpy integers), whose gcd is quadratic; at small ``b`` the per-operation overhead of the
 Python object dominates and the curves are flat.
 
-Usage (from the repository root, after ``hyperfan bench``)::
+Usage (from the repository root, after ``hyperfan bench --output-dir benchmarks/results``)::
 
     python3 benchmarks/plot_flip_bits.py [benchmarks/results/backends.json] [-o benchmarks/results/flip_bits.png]
 

@@ -310,14 +310,27 @@ def format_markdown(report: dict[str, Any]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_report(report: dict[str, Any], directory: str | Path) -> tuple[Path, Path]:
-    """``backends.json`` (everything) and ``backends.csv`` (the table, one row per workload)."""
+def write_report(report: dict[str, Any], json_path: str | Path | None, csv_path: str | Path | None) -> list[str]:
+    """Write the report as JSON (everything) to ``json_path`` and as CSV (the table, one row
+    per workload) to ``csv_path``, each only if given; the paths written."""
     import json
 
-    directory = Path(directory)
-    directory.mkdir(parents=True, exist_ok=True)
-    json_path, csv_path = directory / "backends.json", directory / "backends.csv"
-    json_path.write_text(json.dumps(report, indent=1) + "\n")
+    from ..files import written
+
+    done = []
+    if json_path is not None:
+        with written(json_path) as handle:
+            handle.write(json.dumps(report, indent=1) + "\n")
+        done.append(str(json_path))
+    if csv_path is not None:
+        with written(csv_path) as handle:
+            handle.write(report_csv(report))
+        done.append(str(csv_path))
+    return done
+
+
+def report_csv(report: dict[str, Any]) -> str:
+    """The table as CSV, one row per workload, with the command, date and machine on every row."""
     backends = report["backends"]
     machine = "; ".join(f"{k}={v}" for k, v in report["machine"].items() if k != "note")
     buffer = io.StringIO()
@@ -331,8 +344,7 @@ def write_report(report: dict[str, Any], directory: str | Path) -> tuple[Path, P
             [row["name"], row["kind"], row["surface"] or "", _size(row), *(f"{row['ratios'][b]:.4f}" for b in backends),
              *(f"{row['seconds'][b]:.6f}" for b in backends), _share(row), report["command"], report["date"], machine]
         )
-    csv_path.write_text(buffer.getvalue())
-    return json_path, csv_path
+    return buffer.getvalue()
 
 
 def load_report(path: str | Path) -> dict[str, Any]:

@@ -5,7 +5,6 @@ from __future__ import annotations
 import argparse
 import os
 import shlex
-import sys
 
 from ..numbers import DEFAULT_BACKEND, available_backends
 from ..errors import FormatError, InternalError
@@ -70,7 +69,7 @@ def run_fan(args: argparse.Namespace) -> int:
         if args.check:
             lines["check"] = check_report(fan)
     if args.output:
-        command = "hyperfan fan " + " ".join(shlex.quote(a) for a in sys.argv[2:]) if len(sys.argv) > 2 else None
+        command = shlex.join(["hyperfan", *args.argv])
         with phases.phase("writing", "cones") as progress:
             write_fan(fan, args.output, command=command, progress=progress)
         lines["written"] = args.output

@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import argparse
 import shlex
-import sys
 
 from ..errors import InputError
 from ..secondary.fan_file import write_fan
@@ -79,7 +78,7 @@ def run_scale(surface, args: argparse.Namespace, phases) -> int:
         raise InputError("--symmetry runs its own orbit traversal, serially; leave out --jobs, --dask, --checkpoint, --resume")
     if args.check:
         raise InputError("--check is a self-test of the plain traversal; leave out the scale options")
-    command = "hyperfan fan " + " ".join(shlex.quote(a) for a in sys.argv[2:]) if len(sys.argv) > 2 else None
+    command = shlex.join(["hyperfan", *args.argv])
     streamed = bool(args.output) and args.output.endswith(".jsonl")
     if args.symmetry:
         return _run_symmetric(surface, args, command, streamed, phases)

@@ -65,6 +65,7 @@ def main(argv: Sequence[str] | None = None, started: float | None = None) -> int
     if not getattr(args, "func", None):
         parser.print_help()
         return 2
+    args.argv = argv  # the command line, as the files a command writes record it
     quiet = getattr(args, "quiet", False)
     args.phases = Phases(sys.stderr, enabled=not quiet and sys.stderr.isatty(), started=started, delay=_progress_delay())
     try:

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import shlex
-import sys
 
 from ..planar.fan import secondary_fan
 from ..planar.formats import FAN_FORMATS, read_points, write_fan
@@ -47,7 +46,7 @@ def run_planar(args: argparse.Namespace) -> int:
         lines["normal fan of the secondary polytope"] = f"{verdict} ({check.seconds:.2f} s)"
         status = 0 if check.ok else 1
     if args.output:
-        command = "hyperfan planar " + " ".join(shlex.quote(a) for a in sys.argv[2:]) if len(sys.argv) > 2 else None
+        command = shlex.join(["hyperfan", *args.argv])
         with phases.phase("writing"):
             write_fan(fan, args.output, args.format, command=command)
         lines["written"] = f"{args.output} ({args.format})"

@@ -57,6 +57,37 @@ def test_bench_quick_writes_one_table_as_json_and_csv(tmp_path, capsys):
     assert report["command"] in markdown
 
 
+def tracked_results() -> dict[str, bytes]:
+    return {name: (ROOT / "benchmarks" / "results" / name).read_bytes() for name in ("backends.json", "backends.csv")}
+
+
+def test_bench_writes_only_where_it_is_told(tmp_path, monkeypatch, capsys):
+    """Issue 13: 'hyperfan bench --quick' overwrote the tracked benchmarks/results/backends.* and
+    failed outside the repository root.  Now it runs from any folder, prints the table and writes
+    nothing unless --json, --csv or --output-dir names where."""
+    before = tracked_results()
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    monkeypatch.chdir(elsewhere)
+    quick = ["bench", "--quick", "--flips", "20", "--series-flips", "20", "--backends", "flint,fraction"]
+    assert main(quick) == 0
+    printed = capsys.readouterr().out
+    assert "fan thrice_punctured_sphere" in printed and "fan tetrahedron" in printed and "written" not in printed
+    assert list(elsewhere.iterdir()) == []
+    assert main([*quick, "--json", "run.json", "--csv", str(tmp_path / "run.csv")]) == 0
+    assert capsys.readouterr().out.endswith(f"written: run.json\nwritten: {tmp_path / 'run.csv'}\n")
+    assert [p.name for p in elsewhere.iterdir()] == ["run.json"]
+    report = json.loads((elsewhere / "run.json").read_text())
+    assert report["command"] == "hyperfan " + " ".join([*quick, "--json", "run.json", "--csv", str(tmp_path / "run.csv")])
+    with (tmp_path / "run.csv").open() as handle:
+        assert [r["workload"] for r in csv.DictReader(handle)] == [r["name"] for r in report["rows"]]
+    assert tracked_results() == before
+    assert main([*quick, "--json", str(tmp_path / "no folder" / "run.json")]) == 2
+    assert "no folder" in capsys.readouterr().err
+    assert main([*quick, "--output-dir", str(tmp_path / "no folder")]) == 2
+    assert "no such folder" in capsys.readouterr().err
+
+
 def test_bench_refuses_an_unknown_backend_and_a_missing_surface(tmp_path, capsys):
     assert main(["bench", "--quick", "--backends", "flint,float", "--no-write"]) == 2
     assert "unknown backend float" in capsys.readouterr().err
