@@ -43,13 +43,11 @@ import datetime
 import json
 import os
 import platform
-import random
 import re
 import subprocess
 import sys
 import tempfile
 import time
-from fractions import Fraction
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -66,26 +64,15 @@ MODES = {
 DEFAULT_MODES = ["plain", "reverse", "jobs2", "symmetry"]
 
 
-def _generic_lengths(edges: int, seed: int) -> list[str]:
-    rng = random.Random(seed)
-    return [str(Fraction(rng.randint(4, 12), rng.randint(4, 9))) for _ in range(edges)]
-
-
-def surfaces() -> dict[str, tuple[str, object]]:
-    from hyperfan.surface import library
-
+def surfaces() -> dict[str, tuple[str, list[str]]]:
+    """Each surface: its description and the ``hyperfan surface`` arguments that make it."""
+    generic = ["--numerators", "4..12", "--denominators", "4..9"]
     return {
-        "sphere6": ("sphere, 6 punctures (octahedron), lengths 1", lambda: library.sphere(6)),
-        "sphere7": ("sphere, 7 punctures (pentagonal bipyramid), lengths 1", lambda: library.sphere(7)),
-        "sphere8": ("sphere, 8 punctures (hexagonal bipyramid), lengths 1: 148,700 cones", lambda: library.sphere(8)),
-        "sphere5_generic": (
-            "sphere, 5 punctures (bipyramid), generic lengths (seed 5)",
-            lambda: library.sphere(5, lengths=_generic_lengths(9, 5)),
-        ),
-        "sphere6_generic": (
-            "sphere, 6 punctures (octahedron), generic lengths (seed 6)",
-            lambda: library.sphere(6, lengths=_generic_lengths(12, 6)),
-        ),
+        "sphere6": ("sphere, 6 punctures (octahedron), lengths 1", ["sphere", "6"]),
+        "sphere7": ("sphere, 7 punctures (pentagonal bipyramid), lengths 1", ["sphere", "7"]),
+        "sphere8": ("sphere, 8 punctures (hexagonal bipyramid), lengths 1: 148,700 cones", ["sphere", "8"]),
+        "sphere5_generic": ("sphere, 5 punctures (bipyramid), generic lengths (seed 5)", ["sphere", "5", "--seed", "5", *generic]),
+        "sphere6_generic": ("sphere, 6 punctures (octahedron), generic lengths (seed 6)", ["sphere", "6", "--seed", "6", *generic]),
     }
 
 
@@ -177,8 +164,6 @@ def main() -> int:
     for m in modes:
         if m not in MODES:
             parser.error(f"unknown mode {m!r}")
-    from hyperfan.surface.formats import write_surface
-
     output = Path(args.output)
     previous = json.loads(output.read_text()) if output.exists() else {}
     results = {
@@ -189,9 +174,10 @@ def main() -> int:
     }
     with tempfile.TemporaryDirectory() as folder:
         for name in names:
-            description, make = catalogue[name]
+            description, making = catalogue[name]
             path = Path(folder) / f"{name}.json"
-            write_surface(make(), path)
+            subprocess.run([sys.executable, "-m", "hyperfan", "surface", *making, "-o", str(path)], check=True,
+                           capture_output=True)  # fmt: skip
             runs = []
             for mode in modes:
                 print(f"{name} {mode} ...", file=sys.stderr, flush=True)

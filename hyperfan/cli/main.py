@@ -27,6 +27,7 @@ COMMANDS = {
     "fan": "fan_command",
     "cone": "surface_commands",
     "convert": "surface_commands",
+    "surface": "surface_commands",
     "verify": "polyhedra_commands",
     "polytopal": "polyhedra_commands",
     "planar": "planar_command",

@@ -13,6 +13,7 @@ triangulation, with its edge labels.
 from __future__ import annotations
 
 import random
+from fractions import Fraction
 from typing import Any, Sequence
 
 from ..errors import InputError
@@ -28,6 +29,9 @@ __all__ = [
     "genus_three_punctures",
     "square_torus",
     "cone_over_polygon",
+    "torus",
+    "standard_surface",
+    "random_lengths",
     "random_surface",
 ]
 
@@ -139,7 +143,65 @@ def square_torus(lengths: Sequence[Any] | None = None, backend: str | Backend | 
     return cone_over_polygon([0, 1, 2, 3, ~1, ~0, ~3, ~2], lengths, backend)
 
 
+def standard_surface(
+    genus: int, punctures: int, lengths: Sequence[Any] | None = None, backend: str | Backend | None = None
+) -> DecoratedTriangulation:
+    """The surface of genus ``g >= 0`` with ``n >= 1`` punctures (``2 - 2g - n < 0``).
+
+    The thesis' triangulation where it has one: :func:`sphere` for ``g = 0``,
+    :func:`hexagonal_torus` and :func:`square_torus` for the torus with 3 and 4 punctures,
+    :func:`genus_three_punctures` for ``n = 3``.  Otherwise the ``4g``-gon with sides glued
+    ``a_1 b_1 a_1^-1 b_1^-1 ...``, coned to a centre when ``n >= 2`` (corners: one puncture,
+    the centre: another; for ``n = 1`` a fan triangulation from a corner), with one more
+    puncture put inside a triangle (three new edges) until there are ``n``.
+
+    >>> standard_surface(2, 1).num_edges, standard_surface(2, 1).genus, standard_surface(2, 1).num_punctures
+    (9, 2, 1)
+    >>> standard_surface(1, 3) == hexagonal_torus()
+    True
+    """
+    if genus < 0 or punctures < 1 or 2 - 2 * genus - punctures >= 0:
+        raise InputError(
+            f"no hyperbolic surface of genus {genus} with {punctures} punctures "
+            f"(it needs genus >= 0, punctures >= 1 and 2 - 2g - n < 0, here {2 - 2 * genus - punctures})"
+        )
+    if genus == 0:
+        return sphere(punctures, lengths, backend)
+    if genus == 1 and punctures == 4:
+        return square_torus(lengths, backend)
+    if punctures == 3:
+        return genus_three_punctures(genus, lengths, backend)
+    return _make(_standard_faces(genus, punctures), lengths, backend)
+
+
+def torus(punctures: int, lengths: Sequence[Any] | None = None, backend: str | Backend | None = None) -> DecoratedTriangulation:
+    """The torus with ``n >= 1`` punctures (:func:`standard_surface` of genus 1): the hexagonal
+    torus for 3, the square torus for 4."""
+    return standard_surface(1, punctures, lengths, backend)
+
+
 # -- random surfaces -----------------------------------------------------------------------
+
+
+def random_lengths(
+    count: int,
+    seed: int | random.Random | None = None,
+    numerators: tuple[int, int] = (1, 9),
+    denominators: tuple[int, int] = (1, 4),
+) -> list[Fraction]:
+    """``count`` random lengths ``p/q``, ``p`` and ``q`` uniform in the inclusive ranges
+    ``numerators`` and ``denominators`` (drawn in the order p, q, p, q, ...), reproducible from
+    ``seed``.
+
+    >>> random_lengths(3, seed=1, numerators=(4, 12), denominators=(4, 9))
+    [Fraction(3, 2), Fraction(3, 4), Fraction(11, 7)]
+    """
+    for name, (low, high) in (("numerators", numerators), ("denominators", denominators)):
+        if not 1 <= low <= high:
+            raise InputError(f"the {name} of random lengths must be a range 1 <= low <= high, not {low}..{high}")
+    rng = seed if isinstance(seed, random.Random) else random.Random(seed)
+    return [Fraction(rng.randint(*numerators), rng.randint(*denominators)) for _ in range(count)]
+
 
 
 def _stellar(faces: list[tuple[int, int, int]], index: int, label: int) -> None:
@@ -198,6 +260,8 @@ def random_surface(
     max_numerator: int = 9,
     max_denominator: int = 4,
     backend: str | Backend | None = None,
+    min_numerator: int = 1,
+    min_denominator: int = 1,
 ) -> DecoratedTriangulation:
     """A random connected decorated surface of the given genus and number of punctures.
 
@@ -206,7 +270,8 @@ def random_surface(
     standard triangulation is walked through ``flips`` random flips (default ``5 * edges``;
     the flip graph is connected, so every triangulation can appear).  Edge labels and
     directions are then shuffled, and lengths are random fractions ``p/q`` with
-    ``1 <= p <= max_numerator``, ``1 <= q <= max_denominator``.  Reproducible from ``seed``.
+    ``min_numerator <= p <= max_numerator``, ``min_denominator <= q <= max_denominator``
+    (:func:`random_lengths`).  Reproducible from ``seed``.
     """
     chi = 2 - 2 * genus - punctures
     if genus < 0 or punctures < 1 or chi >= 0:
@@ -215,9 +280,7 @@ def random_surface(
     num_faces, num_edges = -2 * chi, -3 * chi
 
     def lengths() -> list[Any]:
-        from fractions import Fraction
-
-        return [Fraction(rng.randint(1, max_numerator), rng.randint(1, max_denominator)) for _ in range(num_edges)]
+        return random_lengths(num_edges, rng, (min_numerator, max_numerator), (min_denominator, max_denominator))
 
     for _attempt in range(40):
         faces = _random_pairing(num_faces, rng)

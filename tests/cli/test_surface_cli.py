@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import re
+from fractions import Fraction
 import shlex
 import subprocess
 import sys
@@ -14,6 +15,7 @@ import pytest
 
 from hyperfan.cli.main import main
 from hyperfan.surface.formats import FORMATS, detect_format, from_data, read_surface, write_surface
+from hyperfan.surface import library
 from hyperfan.surface.library import hexagonal_torus, thrice_punctured_sphere
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
@@ -180,3 +182,84 @@ def test_the_quick_exit_loses_no_output(tmp_path):
     assert piped.returncode == 0 and piped.stdout.count("\n") >= 10 and "f-vector:" in piped.stdout
     bad = run("fan", str(tmp_path / "missing.json"))
     assert bad.returncode == 2 and "error" in bad.stderr
+
+
+# -- hyperfan surface (issue 13: the library's surfaces without writing Python) ---------------
+
+SURFACE_KINDS = [
+    # command line, genus, punctures, the library's surface it must be (None: checked otherwise)
+    (["sphere", "7"], 0, 7, library.sphere(7)),
+    (["sphere", "3"], 0, 3, library.thrice_punctured_sphere()),
+    (["torus", "1"], 1, 1, None),
+    (["torus", "3"], 1, 3, library.hexagonal_torus()),
+    (["torus", "4"], 1, 4, library.square_torus()),
+    (["torus", "5"], 1, 5, None),
+    (["genus", "2", "1"], 2, 1, None),
+    (["genus", "2", "2"], 2, 2, None),
+    (["genus", "3", "3"], 3, 3, library.genus_three_punctures(3)),
+    (["genus", "0", "5"], 0, 5, library.sphere(5)),
+    (["thrice-punctured-sphere"], 0, 3, library.thrice_punctured_sphere()),
+    (["tetrahedron"], 0, 4, read_surface(EXAMPLES / "tetrahedron.json")),
+    (["bipyramid", "6"], 0, 6, read_surface(EXAMPLES / "sphere6.json")),
+    (["hexagonal-torus"], 1, 3, read_surface(EXAMPLES / "hexagonal_torus.json")),
+    (["square-torus"], 1, 4, read_surface(EXAMPLES / "square_torus.json")),
+    (["genus-three-punctures", "2"], 2, 3, None),
+    (["random", "2", "1", "--seed", "7"], 2, 1, library.random_surface(2, 1, seed=7)),
+    (["random", "0", "6", "--seed", "1"], 0, 6, library.random_surface(0, 6, seed=1)),
+]  # fmt: skip
+
+
+@pytest.mark.parametrize("command, genus, punctures, expected", SURFACE_KINDS)
+@pytest.mark.parametrize("fmt", FORMATS)
+def test_surface_writes_the_library_surface_in_every_format(tmp_path, capsys, command, genus, punctures, expected, fmt):
+    out = tmp_path / "surface.json"
+    assert main(["surface", *command, "--to", fmt, "-o", str(out)]) == 0
+    assert f"written: {out} ({fmt}; genus {genus}, {punctures} punctures" in capsys.readouterr().out
+    t = read_surface(out)
+    assert (t.genus, t.num_punctures) == (genus, punctures)
+    assert t.num_edges == 3 * (2 * genus - 2 + punctures)  # Euler: -3 chi edges
+    if expected is not None:
+        assert t == expected
+    else:
+        assert all(x == 1 for x in t.lengths)
+    assert main(["surface", *command, "--to", fmt]) == 0  # standard output: the same text as the file
+    assert capsys.readouterr().out == out.read_text()
+
+
+def test_surface_random_lengths_are_reproducible_and_in_range(capsys):
+    def lengths(*arguments: str) -> list[Fraction]:
+        assert main(["surface", *arguments]) == 0
+        return [Fraction(x) for x in json.loads(capsys.readouterr().out)["lengths"]]
+
+    ranges = ["--numerators", "4..12", "--denominators", "4..9"]
+    first = lengths("sphere", "6", "--seed", "6", *ranges)
+    assert first == lengths("sphere", "6", "--seed", "6", *ranges)
+    assert first != lengths("sphere", "6", "--seed", "7", *ranges)
+    assert all(Fraction(4, 9) <= x <= 3 for x in first) and len(set(first)) > 1
+    assert all(Fraction(1, 4) <= x <= 9 for x in lengths("genus", "2", "2", "--seed", "1"))  # default: 1..9 over 1..4
+    assert lengths("sphere", "6", "--lengths", *map(str, range(1, 13))) == list(range(1, 13))
+    # random gluings: the seed makes the same surface again, another seed another one
+    random_ones = [lengths("random", "1", "3", "--seed", str(seed)) for seed in (3, 3, 4)]
+    assert random_ones[0] == random_ones[1] != random_ones[2]
+    narrow = lengths("random", "1", "3", "--seed", "3", "--numerators", "2..2", "--denominators", "3..3")
+    assert narrow == [Fraction(2, 3)] * 9
+
+
+@pytest.mark.parametrize("arguments, message", [
+    (["sphere"], "sphere takes 1 number (punctures), got 0"),
+    (["genus", "2"], "genus takes 2 numbers (genus, punctures), got 1: 2"),
+    (["tetrahedron", "4"], "tetrahedron takes no numbers, got 1: 4"),
+    (["sphere", "2"], "not hyperbolic"),
+    (["genus", "1", "0"], "no hyperbolic surface of genus 1 with 0 punctures"),
+    (["random", "1", "2"], "needs --seed"),
+    (["sphere", "5", "--lengths", "1", "2"], "9 edges need 9 lengths"),
+    (["sphere", "5", "--lengths", "1", "-2", "1", "1", "1", "1", "1", "1", "1"], "must be positive"),
+    (["sphere", "5", "--seed", "1", "--numerators", "3..1"], "1 <= low <= high"),
+    (["sphere", "5", "--seed", "1", "--denominators", "x"], "--denominators takes a range"),
+    (["sphere", "5", "--flips", "3"], "--flips is for 'random'"),
+    (["sphere", "5", "-o", "/nonexistent folder/s.json"], "cannot write /nonexistent folder/s.json"),
+])  # fmt: skip
+def test_surface_bad_input_exits_2(capsys, arguments, message):
+    assert main(["surface", *arguments]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("hyperfan surface: error: ") and message in err, err
