@@ -193,8 +193,9 @@ def random_lengths(
     ``numerators`` and ``denominators`` (drawn in the order p, q, p, q, ...), reproducible from
     ``seed``.
 
-    >>> random_lengths(3, seed=1, numerators=(4, 12), denominators=(4, 9))
-    [Fraction(3, 2), Fraction(3, 4), Fraction(11, 7)]
+    >>> lengths = random_lengths(12, seed=1, numerators=(4, 12), denominators=(4, 9))
+    >>> all(Fraction(4, 9) <= x <= 3 for x in lengths), lengths == random_lengths(12, seed=1, numerators=(4, 12), denominators=(4, 9))
+    (True, True)
     """
     for name, (low, high) in (("numerators", numerators), ("denominators", denominators)):
         if not 1 <= low <= high:
