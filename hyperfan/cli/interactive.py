@@ -15,12 +15,16 @@ it: the flips the thesis' program tells you to make to cross it.  Commands::
     show               show the current triangulation and cone again
     fan                compute the whole fan and name the current cone (A, B, ... as
                        'hyperfan plot' letters them)
-    picture FILE       draw the current surface (png/svg/pdf; needs hyperfan[plot])
+    draw FILE          draw the current surface, the edges to flip dashed (png/svg/pdf;
+                       needs hyperfan[plot]; also: picture)
     save FILE [FORMAT] write the current surface (hyperfan, halfedges or polymake)
-    help               this text
-    quit               leave (also: exit, q, end of input)
+    help [COMMAND]     this text, or one command's
+    quit               leave (also: exit, q, Ctrl-D); with unsaved changes it says so
+                       and offers to save
 
 A command that fails is explained and changes nothing: the session's surface is never lost.
+Ctrl-C cancels the command that runs (or the line being typed), not the session.  On a
+terminal, lines are edited and recalled (arrow keys, history) where Python has readline.
 """
 
 from __future__ import annotations
@@ -38,6 +42,20 @@ from ..surface.formats import FORMATS, read_surface, write_surface
 from ..surface.triangulation import DecoratedTriangulation, half_edge_label
 
 HELP = __doc__.split("Commands::", 1)[1].split("A command that fails", 1)[0].rstrip()
+ALIASES = {"picture": "draw", "exit": "quit", "q": "quit"}
+
+
+def command_help() -> dict[str, str]:
+    """Each command's lines of :data:`HELP`, by name."""
+    entries: dict[str, list[str]] = {}
+    name = ""
+    for line in HELP.splitlines():
+        if line.startswith("    ") and not line.startswith("     "):
+            name = line.split()[0]
+            entries[name] = []
+        if name:
+            entries[name].append(line)
+    return {key: "\n".join(lines) for key, lines in entries.items()}
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -46,7 +64,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="flip edges and cross facets by hand, seeing the cone of each triangulation",
         description="The thesis' interactive mode: shows the current triangulation and its cone (rays, facets, and "
         "for each facet the edges to flip to cross it); commands flip, cross, delaunay, undo, history, show, fan, "
-        "picture, save, help, quit. Reads commands from standard input (one per line).",
+        "draw, save, help [COMMAND], quit. Reads commands from standard input (one per line; on a terminal with "
+        "line editing and history). Leaving with unsaved changes says so and offers to save.",
     )
     parser.add_argument("surface", help="surface file (hyperfan, half-edge or polymake JSON)")
     parser.add_argument("--fan", help="a fan file of the same surface, to name the cones (A, B, ...) as 'hyperfan plot' does")
@@ -74,6 +93,7 @@ class Session:
         self.steps: list[tuple[str, DecoratedTriangulation]] = []  # (what was done, the surface before it)
         self.out = out
         self.fan = fan  # FanData, to name cones
+        self.saved = surface  # the surface as last saved (or read): leaving without saving loses the changes
         self._cone: TriangulationCone | None = None
         self.commands: dict[str, Callable[[list[str]], None]] = {
             "flip": self.cmd_flip,
@@ -83,7 +103,7 @@ class Session:
             "history": self.cmd_history,
             "show": self.cmd_show,
             "fan": self.cmd_fan,
-            "picture": self.cmd_picture,
+            "draw": self.cmd_draw,
             "save": self.cmd_save,
             "help": self.cmd_help,
         }
@@ -158,7 +178,8 @@ class Session:
         if not words:
             return True
         name, arguments = words[0].lower(), words[1:]
-        if name in ("quit", "exit", "q"):
+        name = ALIASES.get(name, name)
+        if name == "quit":
             return False
         command = self.commands.get(name)
         if command is None:
@@ -177,7 +198,20 @@ class Session:
         return True
 
     def cmd_help(self, arguments: list[str]) -> None:
-        self.say("commands:" + HELP)
+        if not arguments:
+            self.say("commands:" + HELP)
+            return
+        entries = command_help()
+        for word in arguments:
+            name = ALIASES.get(word.lower(), word.lower())
+            if name not in entries:
+                raise InputError(f"no command {word!r}; the commands are {', '.join(entries)}")
+            self.say(entries[name])
+
+    @property
+    def unsaved(self) -> bool:
+        """Whether the current surface differs from the one last saved (or read)."""
+        return self.current != self.saved
 
     def cmd_show(self, arguments: list[str]) -> None:
         self.show()
@@ -259,9 +293,9 @@ class Session:
         name = self.cone_name()
         self.say(f"the current cone is {name}" if name else "the current cone is not a maximal cone of the fan")
 
-    def cmd_picture(self, arguments: list[str]) -> None:
+    def cmd_draw(self, arguments: list[str]) -> None:
         if len(arguments) != 1:
-            raise InputError("picture needs a file name, e.g. 'picture now.png'")
+            raise InputError("draw needs a file name, e.g. 'draw now.png'")
         from ..plot.surface_pictures import draw_surface
 
         if not arguments[0].lower().endswith((".png", ".svg", ".pdf")):
@@ -283,27 +317,103 @@ class Session:
         if fmt not in FORMATS:
             raise InputError(f"unknown format {fmt!r}; choose one of {', '.join(FORMATS)}")
         write_surface(self.current, arguments[0], fmt)
+        self.saved = self.current
         self.say(f"surface saved: {arguments[0]} ({fmt})")
 
 
+class LineReader:
+    """The session's input: ``read(prompt)`` is the next line, or ``None`` at the end of input.
+
+    On a terminal the prompt is shown, and when the stream is the process's standard input
+    the line is read with :func:`input`, which edits lines and keeps a history through
+    :mod:`readline` where Python has it (not every platform does).  Ctrl-C while a line is
+    typed raises :class:`KeyboardInterrupt` to the caller, which drops the line.
+    """
+
+    def __init__(self, stream: TextIO, out: TextIO):
+        self.stream = stream
+        self.out = out
+        self.interactive = stream.isatty()
+        self.line_editing = self.interactive and stream is sys.stdin and out is sys.stdout and _readline() is not None
+
+    def read(self, prompt: str) -> str | None:
+        if self.line_editing:
+            try:
+                return input(prompt)
+            except EOFError:
+                return None
+        if self.interactive:
+            print(prompt, end="", file=self.out, flush=True)
+        line = self.stream.readline()
+        return line if line else None
+
+
+def _readline():
+    """The readline module, set up to complete command names; ``None`` where there is none."""
+    try:
+        import readline
+    except ImportError:  # pragma: no cover - e.g. some Windows Pythons
+        return None
+    names = sorted({*command_help(), *ALIASES})
+
+    def complete(text: str, state: int) -> str | None:
+        matches = [n + " " for n in names if n.startswith(text)] if " " not in readline.get_line_buffer().lstrip() else []
+        return matches[state] if state < len(matches) else None
+
+    readline.set_completer(complete)
+    readline.parse_and_bind("tab: complete")
+    return readline
+
+
+PROMPT = "hyperfan> "
+
+
 def run_session(session: Session, stream: TextIO) -> int:
-    interactive = stream.isatty()
+    reader = LineReader(stream, session.out)
     session.say("hyperfan interactive: 'help' lists the commands, 'quit' leaves.")
     session.show()
     while True:
-        if interactive:
-            print("hyperfan> ", end="", file=session.out, flush=True)
-        line = stream.readline()
-        if not line:
-            if interactive:
+        try:
+            line = reader.read(PROMPT)
+        except KeyboardInterrupt:  # Ctrl-C while typing: drop the line
+            session.say("\n(line dropped; 'quit' leaves)")
+            continue
+        if line is None:
+            if reader.interactive:
                 session.say()
             break
-        if not interactive:
+        if not reader.interactive:
             session.say(f"> {line.rstrip()}")
-        if not session.execute(line):
-            break
+        try:
+            if not session.execute(line):
+                break
+        except KeyboardInterrupt:  # Ctrl-C while a command runs: cancel it, keep the session
+            session.say("interrupted: the command was cancelled and nothing was changed")
+    offer_to_save(session, reader)
     session.say(f"bye ({len(session.steps)} step(s); 'save' keeps a surface)")
     return 0
+
+
+def offer_to_save(session: Session, reader: LineReader) -> None:
+    """On leaving with unsaved changes: say so, and on a terminal ask for a file to save to
+    (until a save works, or the answer is empty, or the input ends)."""
+    if not session.unsaved:
+        return
+    session.say(f"the current surface has unsaved changes ({len(session.steps)} step(s) since the start)")
+    if not reader.interactive:
+        session.say("not saved: no terminal to ask on ('save FILE' before leaving keeps the surface)")
+        return
+    while True:
+        try:
+            answer = reader.read("save it to (file name; empty: leave without saving): ")
+        except KeyboardInterrupt:
+            answer = None
+        if answer is None or not answer.strip():
+            session.say("\nleft without saving" if answer is None else "left without saving")
+            return
+        session.execute("save " + shlex.quote(answer.strip()))
+        if not session.unsaved:
+            return
 
 
 def run_interactive(args: argparse.Namespace) -> int:
@@ -315,9 +425,4 @@ def run_interactive(args: argparse.Namespace) -> int:
         fan = FanData.read(args.fan)
         if fan.ambient_dim != surface.num_punctures:
             raise InputError(f"the fan file is for {fan.ambient_dim} punctures, the surface has {surface.num_punctures}")
-    if sys.stdin.isatty():
-        try:
-            import readline  # noqa: F401  (line editing and history where available)
-        except ImportError:  # pragma: no cover
-            pass
     return run_session(Session(surface, sys.stdout, fan), sys.stdin)

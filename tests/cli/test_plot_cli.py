@@ -192,3 +192,139 @@ def test_interactive_through_standard_input(tmp_path, fan_files):
     assert "cone: a maximal cone, cone C of the fan" in result.stdout  # the pin-cushion's cone, as 'plot' letters it
     assert json.loads((tmp_path / "after.json").read_text())["triangulation"]
     assert read_surface(tmp_path / "after.json") == library.thrice_punctured_sphere().flip(2)
+
+
+# -- interactive: the snags of issue 13 ---------------------------------------------------------
+
+
+class FakeTerminal(io.StringIO):
+    """Standard input on a terminal, typed ahead; ``interrupt_at`` lines raise Ctrl-C instead."""
+
+    def __init__(self, text: str, interrupt_at: tuple[int, ...] = ()):
+        super().__init__(text)
+        self.interrupt_at = interrupt_at
+        self.lines_read = 0
+
+    def isatty(self) -> bool:
+        return True
+
+    def readline(self, *args) -> str:
+        self.lines_read += 1
+        if self.lines_read in self.interrupt_at:
+            raise KeyboardInterrupt
+        return super().readline(*args)
+
+
+def _drive_terminal(surface, lines: list[str], interrupt_at: tuple[int, ...] = ()) -> tuple[Session, str]:
+    out = io.StringIO()
+    session = Session(surface, out)
+    assert run_session(session, FakeTerminal("".join(line + "\n" for line in lines), interrupt_at)) == 0
+    return session, out.getvalue()
+
+
+def test_interactive_draw_is_the_readme_s_name_and_picture_an_alias(tmp_path):
+    _need("matplotlib")
+    _, text = _drive(library.hexagonal_torus(), [f"draw {tmp_path / 'a.png'}", f"picture {tmp_path / 'b.png'}", "quit"])
+    assert text.count("picture written") == 2
+    assert (tmp_path / "a.png").stat().st_size > 1000 and (tmp_path / "b.png").stat().st_size > 1000
+
+
+def test_interactive_help_for_one_command():
+    _, text = _drive(library.thrice_punctured_sphere(), ["help cross", "help picture", "help nonsense", "quit"])
+    assert "    cross K            cross facet K: the flip algorithm" in text and "the maximal cone on the other side" in text
+    assert "    draw FILE" in text  # the alias's help is the command's
+    assert "flip E [E ...]" not in text  # one command's help, not all
+    assert "no command 'nonsense'; the commands are flip, cross" in text
+
+
+def test_interactive_leaving_with_unsaved_changes_on_a_terminal_offers_to_save(tmp_path):
+    start = library.thrice_punctured_sphere()
+    target = tmp_path / "kept.json"
+    missing = tmp_path / "no folder" / "x.json"
+    session, text = _drive_terminal(start, ["flip 0", "quit", str(missing), str(target)])
+    assert "the current surface has unsaved changes (1 step(s)" in text
+    assert text.count("save it to (file name; empty: leave without saving): ") == 2  # asked again after a failed save
+    assert f"cannot write {missing}" in text and ".tmp" not in text  # the user's file, never the temporary one
+    assert f"surface saved: {target}" in text and read_surface(target) == start.flip(0) == session.current
+    # Ctrl-D at the question, or an empty answer: leave without saving, without hanging
+    for answer in ([], [""]):
+        _, text = _drive_terminal(start, ["flip 0", "quit", *answer])
+        assert "unsaved changes" in text and "left without saving" in text and "bye" in text
+    # saved, or back where it started: nothing to ask
+    for lines in (["flip 0", f"save {tmp_path / 'b.json'}", "quit"], ["flip 0", "undo", "quit"]):
+        _, text = _drive_terminal(start, lines)
+        assert "unsaved" not in text and "bye" in text
+
+
+def test_interactive_end_of_input_with_unsaved_changes_says_so_and_exits(tmp_path):
+    _, text = _drive(library.thrice_punctured_sphere(), ["flip 0"])  # no quit: the input just ends
+    assert "unsaved changes" in text and "not saved: no terminal to ask on" in text and text.endswith("'save' keeps a surface)\n")
+    surface = tmp_path / "s.json"
+    write_surface(library.thrice_punctured_sphere(), surface)
+    result = subprocess.run([sys.executable, "-m", "hyperfan", "interactive", str(surface)], input="flip 0\n",
+                            capture_output=True, text=True, timeout=60)  # fmt: skip
+    assert result.returncode == 0 and "not saved: no terminal to ask on" in result.stdout
+
+
+def test_interactive_ctrl_c_cancels_the_command_not_the_session(monkeypatch):
+    start = library.thrice_punctured_sphere()
+
+    def interrupted_fan(self, arguments):
+        raise KeyboardInterrupt  # as if Ctrl-C came while the fan was computed
+
+    monkeypatch.setattr(Session, "cmd_fan", interrupted_fan)
+    session, text = _drive_terminal(start, ["flip 0", "fan", "show", "the line typed when Ctrl-C came", "undo", "quit"],
+                                    interrupt_at=(4,))  # fmt: skip
+    assert "interrupted: the command was cancelled and nothing was changed" in text
+    assert "(line dropped; 'quit' leaves)" in text
+    assert "undone: flip 0" in text and session.current == start and not session.steps  # the session went on
+    assert "bye" in text
+
+
+def test_interactive_line_editing_and_history_on_a_real_terminal(tmp_path):
+    """Under a pty the session reads with readline: the up arrow recalls the last line."""
+    require_module("readline")
+    import os
+    import pty
+
+    surface = tmp_path / "s.json"
+    write_surface(library.thrice_punctured_sphere(), surface)
+    saved = tmp_path / "after.json"
+    pid, fd = pty.fork()
+    if pid == 0:  # the child: the session on the pty
+        os.execv(sys.executable, [sys.executable, "-m", "hyperfan", "interactive", str(surface)])
+    typed = [b"flip 0\r", b"undo\r", b"\x1b[A\x1b[A\r", "save {}\r".format(saved).encode(), b"quit\r"]
+    output = b""
+    try:
+        for keys in typed:
+            output += _read_until(fd, b"hyperfan> ")
+            os.write(fd, keys)
+        output += _read_until(fd, b"bye")
+    finally:
+        _, status = os.waitpid(pid, 0)
+        os.close(fd)
+    text = output.decode(errors="replace")
+    assert os.waitstatus_to_exitcode(status) == 0, text
+    assert "^[[A" not in text  # the arrow key was understood, not printed
+    assert read_surface(saved) == library.thrice_punctured_sphere().flip(0), text  # 'flip 0' recalled twice back
+
+
+def _read_until(fd: int, marker: bytes, timeout: float = 60.0) -> bytes:
+    import os
+    import select
+    import time
+
+    data = b""
+    deadline = time.monotonic() + timeout
+    while marker not in data:
+        ready, _, _ = select.select([fd], [], [], max(0.0, deadline - time.monotonic()))
+        if not ready:
+            raise AssertionError(f"no {marker!r} from the session; it printed {data!r}")
+        try:
+            chunk = os.read(fd, 4096)
+        except OSError:
+            break
+        if not chunk:
+            break
+        data += chunk
+    return data
