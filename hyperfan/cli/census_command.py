@@ -14,11 +14,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "census",
         help="secondary fans of a family of surfaces, one table row each",
         description="Compute the secondary fans of the surfaces a spec file lists (genus, punctures, standard or "
-        "random decorations, or surface files; see hyperfan.secondary.census), in parallel, and print one Markdown "
+        "random decorations, or surface files: the spec format, with an example of each kind of entry, is docs/census.md), "
+        "in parallel, and print one Markdown "
         "table row per surface: maximal cones, rays, f-vector, facets needing several flips, facets with "
         "non-commuting flips, triangulations met with lower-dimensional or empty cones, polytopality certificate.",
     )
-    census.add_argument("spec", help="census spec file (JSON)")
+    census.add_argument("spec", help="census spec file (JSON; the format: docs/census.md)")
     census.add_argument("-j", "--jobs", type=int, help="worker processes (default: the spec's \"jobs\", else 1)")
     census.add_argument("-o", "--output", help="also write the rows as JSON to this file")
     census.add_argument("--markdown", help="also write the table to this Markdown file")

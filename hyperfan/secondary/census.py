@@ -1,6 +1,7 @@
 """A census of secondary fans over a family of decorated surfaces (``hyperfan census SPEC``).
 
-The spec file is a JSON object::
+The spec file, a JSON object, is documented with an example of each kind of entry in
+``docs/census.md`` (whose examples are tests)::
 
     {
       "jobs": 2,
@@ -8,42 +9,16 @@ The spec file is a JSON object::
       "surfaces": [
         {"genus": 0, "punctures": [3, 4, 5], "decoration": "standard"},
         {"genus": 0, "punctures": 4, "decoration": "random", "seeds": [1, 2, 3]},
-        {"genus": 1, "punctures": 3, "decoration": "standard"},
         {"file": "examples/torus3_polymake.json"}
       ]
     }
 
-Each entry of ``surfaces`` gives one or more surfaces (one row each):
-
-``genus`` and ``punctures`` (a number or a list of numbers), with ``decoration``
-    ``"standard"``: the library's standard triangulation with all lengths 1 (the sphere's
-    pin-cushion, tetrahedron or bipyramid; the ``(4g+2)``-gon coned to a centre for three
-    punctures; the square torus for genus 1 with 4 punctures; otherwise the standard
-    triangulation of :func:`hyperfan.surface.library.random_surface`), or ``"random"``: a
-    random gluing with random lengths ``p/q``, one surface per entry of ``seeds`` (default
-    ``[1]``), reproducible (:func:`~hyperfan.surface.library.random_surface`); ``max_numerator``
-    and ``max_denominator`` (defaults 9 and 4) bound ``p`` and ``q``: small ones often give
-    special decorations with coinciding lengths, large ones generic ones.
-``file``
-    a surface file in any format hyperfan reads.
-``name`` (optional)
-    the row's label.
-
-``jobs`` (default 1; ``--jobs`` overrides): surfaces are computed in that many worker
-processes, each surface serially.  ``polytopality_max_cones`` (default 100): the exact
-polytopality test (:mod:`hyperfan.polyhedra.polytopal`, an exact LP over all walls) is run, and
-its certificate checked independently, for fans with at most that many maximal cones; the
-column says ``skipped`` for larger ones (the 5-punctured sphere's 286 cones take about two
-minutes).
-
-Columns of a row: genus, punctures, decoration; maximal cones; rays; f-vector; interior facets
-needing several flips (more than one edge weakly Delaunay on them); facets whose flips do not
-commute (two of those edges share a triangle, thesis 5.2); triangulations met with
-lower-dimensional or empty cones (the input triangulation and the intermediate
-triangulations of crossings with several flips, made by reverse search from its side of
-each facet, counted once each by a label-free fingerprint, :func:`triangulation_fingerprint`;
-``k (e empty)``); the polytopality certificate (``yes, checked``: the heights of a secondary
-polyhedron were found and checked; ``NO, Farkas checked``; ``skipped``); seconds.
+:func:`read_spec` reads it, :func:`surfaces_of` makes its surfaces (standard ones are
+:func:`hyperfan.surface.library.standard_surface`, random ones
+:func:`~hyperfan.surface.library.random_surface`), :func:`run_census` computes the rows
+(:func:`census_row`: maximal cones, rays, f-vector, facets needing several flips, facets
+with non-commuting flips, triangulations met with lower-dimensional or empty cones, the
+polytopality certificate, seconds).
 """
 
 from __future__ import annotations
@@ -103,22 +78,6 @@ def read_spec(path: str | Path) -> dict[str, Any]:
     return spec
 
 
-def standard_surface(genus: int, punctures: int) -> DecoratedTriangulation:
-    """The standard triangulation of the surface of that type, all lengths 1."""
-    if genus == 0:
-        return library.sphere(punctures)
-    if punctures == 3:
-        return library.genus_three_punctures(genus)
-    if (genus, punctures) == (1, 4):
-        return library.square_torus()
-    if 2 - 2 * genus - punctures >= 0 or punctures < 1:
-        raise InputError(f"no hyperbolic surface of genus {genus} with {punctures} punctures")
-    from ..surface.library import _standard_faces  # the standard gluing random_surface starts from
-
-    faces = _standard_faces(genus, punctures)
-    return DecoratedTriangulation(faces, [1] * (3 * len(faces) // 2))
-
-
 def surfaces_of(spec: dict[str, Any]) -> list[tuple[str, str, DecoratedTriangulation]]:
     """``(name, decoration, surface)`` for every row of the spec, in order."""
     result = []
@@ -146,7 +105,7 @@ def surfaces_of(spec: dict[str, Any]) -> list[tuple[str, str, DecoratedTriangula
                 raise InputError(f"{where}: genus and punctures must be integers")
             if decoration == "standard":
                 name = entry.get("name", f"g{genus} n{n} standard")
-                result.append((name, "standard", standard_surface(genus, n)))
+                result.append((name, "standard", library.standard_surface(genus, n)))
             else:
                 sizes = {key: entry[key] for key in ("max_numerator", "max_denominator") if key in entry}
                 for key, value in sizes.items():
