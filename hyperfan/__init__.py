@@ -34,6 +34,7 @@ _PUBLIC = {
     "write_surface": ".surface.formats",
     "DecoratedTriangulation": ".surface.triangulation",
     "SurfaceFan": ".secondary.traversal",
+    "write_fan": ".secondary.fan_file",
     "secondary_fan": ".secondary.traversal",
     "triangulation_cone": ".secondary.triangulation_cone",
 }

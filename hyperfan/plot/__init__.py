@@ -12,13 +12,19 @@ they are missing.
     the interactive 3D view for 4 punctures, one self-contained HTML file: :mod:`.fan3d`.
 ``draw_surface(surface, "tri.png")``
     the glued triangles and the Poincaré disk with horocycles: :mod:`.surface_pictures`.
+``FanData``, ``face_projection``
+    what the fan pictures draw, computed exactly before anything is drawn (a fan file or fan
+    as the pictures read it; the projection of the 4-puncture pictures): :mod:`.fan_geometry`.
+
+Each picture's ``figure`` is closed in pyplot once drawn: a notebook shows it where it is
+displayed (``picture.figure``), once.
 """
 
 from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["plot_fan", "write_fan_html", "fan_3d_figure", "draw_surface"]
+__all__ = ["plot_fan", "write_fan_html", "fan_3d_figure", "draw_surface", "FanData", "face_projection"]
 
 
 def __getattr__(name: str) -> Any:
@@ -30,6 +36,10 @@ def __getattr__(name: str) -> Any:
         from . import fan3d
 
         return getattr(fan3d, name)
+    if name in ("FanData", "face_projection"):
+        from . import fan_geometry
+
+        return getattr(fan_geometry, name)
     if name == "draw_surface":
         from .surface_pictures import draw_surface
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import importlib
 from types import ModuleType
+from typing import Any
 
 from ..errors import InputError
 
@@ -41,3 +42,11 @@ def pyplot() -> ModuleType:
     if "matplotlib.pyplot" not in sys.modules and "MPLBACKEND" not in __import__("os").environ:
         matplotlib.use("Agg")
     return require("matplotlib.pyplot")
+
+
+def detached(figure: Any) -> Any:
+    """``figure``, closed in pyplot: it is still drawn and saved, and shown where a notebook
+    displays it, but pyplot (a notebook's inline backend) no longer shows it by itself at the
+    end of the cell, so that each picture appears once, and many pictures do not pile up."""
+    pyplot().close(figure)
+    return figure

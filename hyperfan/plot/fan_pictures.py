@@ -38,7 +38,7 @@ from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
-from .extras import pyplot
+from .extras import detached, pyplot
 from .fan_geometry import TRIANGLE, FanData, face_projection, greedy_colouring, to_page
 
 __all__ = ["FanPicture", "plot_fan", "PALETTE", "SEVERAL_FLIPS_COLOUR"]
@@ -113,6 +113,7 @@ def plot_fan(
         picture = _segment(data, labels, heading)
     if output is not None:
         picture.save(output)
+    detached(picture.figure)
     return picture
 
 

@@ -24,7 +24,7 @@ from typing import Any, Iterable
 
 from ..numbers import format_rational
 from ..surface.triangulation import DecoratedTriangulation, half_edge_label
-from .extras import pyplot
+from .extras import detached, pyplot
 from .surface_layout import develop, geodesic_arc, hyperbolic_development, topological_positions
 
 __all__ = ["SurfacePicture", "draw_surface", "PUNCTURE_COLOURS"]
@@ -94,6 +94,7 @@ def draw_surface(
     fig.suptitle("\n".join(_wrap(line, 120) for line in heading.split("\n")), fontsize=8)
     if output is not None:
         picture.save(output)
+    detached(picture.figure)
     return picture
 
 

@@ -8,6 +8,7 @@ states).  Needs the ``notebook`` extra (nbclient, ipykernel); under CI a missing
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -43,11 +44,62 @@ def run_notebook(name: str, tmp_path: Path, kernel) -> dict:
     out = str(tmp_path).replace("\\", "/")
     notebook.cells.insert(0, nbformat.v4.new_code_cell(f"%reset -f\nimport os\nos.environ['HYPERFAN_NOTEBOOK_OUT'] = {out!r}"))
     NotebookClient(notebook, km=kernel, timeout=120, kernel_name="python3").execute()
+    check_each_figure_shown_once(name, notebook)
     for output in notebook.cells[-1].get("outputs", []):
         for line in output.get("text", "").splitlines():
             if line.startswith("RESULTS "):
                 return json.loads(line[len("RESULTS "):])
     raise AssertionError(f"{name} printed no RESULTS line")
+
+
+FIGURE_SHOWN = re.compile(r"^(?!\s*[\w.]+\s*=[^=]).*\.figure\s*$")  # a cell whose value is "....figure" shows it
+
+
+def check_each_figure_shown_once(name: str, notebook) -> None:
+    """Issue 13: figures appeared twice (pyplot's inline display and the cell's value).  Every
+    cell that ends in ``X.figure`` shows exactly one picture, no other cell shows one, and no
+    picture appears twice in the notebook."""
+    seen: dict[str, int] = {}
+    for index, cell in enumerate(notebook.cells):
+        if cell.cell_type != "code":
+            continue
+        images = [o["data"]["image/png"] for o in cell.get("outputs", []) if "image/png" in o.get("data", {})]
+        lines = [line for line in cell.source.splitlines() if line.strip()]
+        wanted = 1 if lines and FIGURE_SHOWN.match(lines[-1]) else 0
+        assert len(images) == wanted, f"{name}, cell {index}: {len(images)} pictures shown, {wanted} displayed"
+        for image in images:
+            assert image not in seen, f"{name}: cell {index} shows the picture of cell {seen[image]} again"
+            seen[image] = index
+
+
+# modules a notebook may import from: the package and its documented public modules
+PUBLIC_MODULES = {"hyperfan", "hyperfan.plot", "hyperfan.surface.library", "hyperfan.secondary.census",
+                  "hyperfan.cli.interactive"}  # fmt: skip
+
+
+def code_of(path: Path) -> str:
+    cells = json.loads(path.read_text())["cells"]
+    return "\n".join("".join(c["source"]) for c in cells if c["cell_type"] == "code")
+
+
+@pytest.mark.parametrize("name", sorted(p.name for p in NOTEBOOKS.glob("*.ipynb")))
+def test_notebooks_use_only_public_names(name):
+    """No private names (``_x``), and nothing from a deeper module that ``hyperfan`` or
+    ``hyperfan.plot`` offers (issue 13)."""
+    import hyperfan
+    import hyperfan.plot
+
+    code = code_of(NOTEBOOKS / name)
+    assert not re.findall(r"\b_[a-z]\w*", code.replace("__", "")), "a private name"
+    public = set(hyperfan.__all__) | set(hyperfan.plot.__all__)
+    for module, names in re.findall(r"^\s*from (hyperfan[\w.]*) import ([\w, *]+)", code, re.M):
+        assert module in PUBLIC_MODULES, f"{name} imports from {module}"
+        if module not in ("hyperfan", "hyperfan.plot"):
+            offered = {n.strip() for n in names.split(",")} & public
+            assert not offered, f"{name} imports {offered} from {module}; hyperfan or hyperfan.plot has them"
+    for dotted in re.findall(r"\bhyperfan((?:\.\w+)+)", code):
+        first = dotted.split(".")[1]
+        assert first in public or first in ("library", "plot", "secondary", "cli", "surface"), f"hyperfan{dotted}"
 
 
 def test_every_notebook_is_tested():
