@@ -7,6 +7,7 @@ import json
 from dataclasses import asdict
 
 from ..secondary.census import format_table, read_spec, run_census
+from .progress import add_quiet_argument
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -23,6 +24,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     census.add_argument("-j", "--jobs", type=int, help="worker processes (default: the spec's \"jobs\", else 1)")
     census.add_argument("-o", "--output", help="also write the rows as JSON to this file")
     census.add_argument("--markdown", help="also write the table to this Markdown file")
+    add_quiet_argument(census)
     census.set_defaults(func=run)
 
 

@@ -10,6 +10,7 @@ from ..numbers import DEFAULT_BACKEND, available_backends
 from ..errors import FormatError, InternalError
 from ..secondary.fan_file import write_fan
 from ..secondary.traversal import secondary_fan
+from .progress import add_quiet_argument
 from .fan_scale import add_scale_arguments, run_scale, uses_scale
 from ..surface.formats import read_surface
 
@@ -26,7 +27,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     fan.add_argument(
         "--check", action="store_true", help="cross every interior facet and check where it leads (slower self-test)"
     )
-    fan.add_argument("--quiet", action="store_true", help="no progress display")
+    add_quiet_argument(fan)
     fan.add_argument(
         "--arithmetic",
         choices=available_backends(),

@@ -9,6 +9,7 @@ from ..planar.fan import secondary_fan
 from ..planar.formats import FAN_FORMATS, read_points, write_fan
 from ..planar.secondary_polytope import check_normal_fan
 from .fan_command import print_summary
+from .progress import add_quiet_argument
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -25,7 +26,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     planar.add_argument(
         "--check", action="store_true", help="also check exactly that the fan is the normal fan of the secondary polytope"
     )
-    planar.add_argument("--quiet", action="store_true", help="no progress display")
+    add_quiet_argument(planar)
     planar.set_defaults(func=run_planar)
 
 

@@ -10,6 +10,7 @@ import argparse
 from pathlib import Path
 
 from ..errors import InputError
+from .progress import add_quiet_argument
 
 STATIC_SUFFIXES = (".png", ".svg", ".pdf")
 
@@ -35,6 +36,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                       "or 'all' for the four projections (default: 3)")
     plot.add_argument("--shrink", type=float, default=0.8, help="3D view: shrink each cone towards its centre (default 0.8)")
     plot.add_argument("--title", help="title of the picture (default: numbers of cones, f-vector, lengths)")
+    add_quiet_argument(plot)
     plot.set_defaults(func=run_plot)
 
     draw = subparsers.add_parser(

@@ -10,6 +10,7 @@ from ..errors import FormatError
 from ..polyhedra.fan_formats import FanFile, read_fan
 from ..polyhedra.polytopal import check_certificate, polytopality
 from ..polyhedra.verify import verify
+from .progress import add_quiet_argument
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -24,6 +25,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     check.add_argument("fan", help="fan file: hyperfan JSON, streamed hyperfan .jsonl, polymake JSON (PolyhedralFan) or gfan text")
     check.add_argument("--support", choices=["complete", "orthant", "none"], help="the support to check against ('none': only the fan axioms)")
     check.add_argument("--json", action="store_true", help="print the report as JSON")
+    add_quiet_argument(check)
     check.set_defaults(func=run_verify)
 
     poly = subparsers.add_parser(
@@ -36,6 +38,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     poly.add_argument("fan", help="fan file: hyperfan JSON, streamed hyperfan .jsonl, polymake JSON (PolyhedralFan) or gfan text")
     poly.add_argument("--certificate", metavar="FILE", help="write the certificate (heights and polyhedron, or a Farkas certificate) to FILE")
     poly.add_argument("--check", metavar="CERTIFICATE", help="instead of deciding, check an existing certificate against FAN (exit 2 if it proves nothing)")
+    add_quiet_argument(poly)
     poly.set_defaults(func=run_polytopal)
 
 

@@ -35,7 +35,12 @@ import time
 from contextlib import contextmanager
 from typing import Callable, Iterator, Optional, TextIO
 
-__all__ = ["Phases", "PhaseProgress", "format_seconds", "format_rate"]
+__all__ = ["Phases", "PhaseProgress", "format_seconds", "format_rate", "add_quiet_argument"]
+
+
+def add_quiet_argument(parser) -> None:
+    """``--quiet``: no progress line, even on a terminal (the phases are still timed)."""
+    parser.add_argument("--quiet", action="store_true", help="no progress display")
 
 
 def format_seconds(seconds: float) -> str:

@@ -50,13 +50,16 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     convert.set_defaults(func=run_convert)
 
 
+    placeholder = {"genus": "G", "punctures": "N"}
+    kinds = "\n".join(f"  {(kind + ' ' + ' '.join(placeholder[n] for n in numbers)).strip():28} {text}"
+                      for kind, (_, numbers, text) in SURFACES.items())
     surface = subparsers.add_parser(
         "surface",
         help="write one of the library's surfaces (spheres, tori, genus g with n punctures, the thesis' examples, random)",
-        description="Write a surface of hyperfan's library to a file (or standard output) in any surface format. "
-        "KIND and its numbers: " + "; ".join(f"{kind} {' '.join(n.upper() for n in numbers)}".rstrip() + f": {text}"
-                                              for kind, (_, numbers, text) in SURFACES.items())
-        + ".  Lengths are 1 (the thesis' standard decoration) unless --lengths or --seed says otherwise. "
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        description="Write a surface of hyperfan's library to a file (or standard output) in any surface format.\n\n"
+        f"KIND and its numbers:\n{kinds}\n\n"
+        "Lengths are 1 (the thesis' standard decoration) unless --lengths or --seed says otherwise.\n"
         "Example: hyperfan surface sphere 7 -o sphere7.json",
     )
     surface.add_argument("kind", choices=SURFACES, metavar="KIND", help="which surface: " + ", ".join(SURFACES))

@@ -138,7 +138,11 @@ def test_bad_input_exits_2_without_a_traceback_in_a_subprocess(tmp_path):
     assert result.returncode == 2 and "not orientable" in result.stderr and "Traceback" not in result.stderr
 
 
-@pytest.mark.parametrize("command, words", [("cone", ["rays", "facets", "weakly Delaunay"]), ("convert", ["--to", "hyperfan,halfedges,polymake", "--output"])])
+@pytest.mark.parametrize("command, words", [
+    ("cone", ["rays", "facets", "weakly Delaunay"]),
+    ("convert", ["--to", "hyperfan,halfedges,polymake", "--output"]),
+    ("surface", ["sphere N", "torus N", "genus G N", "random G N", "tetrahedron", "--seed", "--numerators", "--to"]),
+])  # fmt: skip
 def test_help(command, words, capsys):
     with pytest.raises(SystemExit) as caught:
         main([command, "--help"])
