@@ -9,6 +9,12 @@ every ``interval`` seconds from the library's ``progress(done, total)`` callback
 
     traversal: 1200 of 3400 cones found so far, 85.2 cones/s, at least 26 s left
     writing: 2100/3400 cones, 310 cones/s, about 4 s left
+    verify: 1/4 checks, 0.0833 checks/s, about 36 s left
+
+A ticker thread redraws the line every ``tick`` seconds (1 s) between the library's reports,
+so that a phase whose reports are far apart (verify's few steps, one long library call) still
+shows that it runs, with the rate and time left recomputed from the last report (or, before
+the first, the time so far).
 
 Off a terminal nothing is drawn (the times are still kept).  The clock and the stream are
 parameters, so that the drawing is tested with a fake clock and a fake terminal.
@@ -18,7 +24,7 @@ parameters, so that the drawing is tested with a fake clock and a fake terminal.
 ...     def isatty(self):
 ...         return True
 >>> now = [0.0]
->>> phases = Phases(Terminal(), clock=lambda: now[0])
+>>> phases = Phases(Terminal(), clock=lambda: now[0], tick=None)
 >>> with phases.phase("writing", "cones") as progress:
 ...     now[0] = 3.0
 ...     progress(300, 1000)
@@ -30,7 +36,9 @@ parameters, so that the drawing is tested with a fake clock and a fake terminal.
 
 from __future__ import annotations
 
+import os
 import sys
+import threading
 import time
 from contextlib import contextmanager
 from typing import Callable, Iterator, Optional, TextIO
@@ -62,6 +70,28 @@ def format_rate(rate: float) -> str:
     return f"{rate:.3g}"
 
 
+_ticking: set["PhaseProgress"] = set()  # phases whose ticker runs
+_held: list["PhaseProgress"] = []
+
+
+def _before_fork() -> None:
+    """No ticker writes while the process forks (a worker pool starting in a phase): a child
+    must not inherit the standard error stream locked by the ticker thread."""
+    _held[:] = list(_ticking)
+    for progress in _held:
+        progress.lock.acquire()
+
+
+def _after_fork() -> None:
+    for progress in _held:
+        progress.lock.release()
+    _held.clear()
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(before=_before_fork, after_in_parent=_after_fork, after_in_child=_after_fork)
+
+
 class PhaseProgress:
     """The ``progress(done, total)`` callback of one phase (see :class:`Phases`)."""
 
@@ -73,8 +103,11 @@ class PhaseProgress:
         self.started = phases.clock()
         self.shown_at: Optional[float] = None  # when the line was last drawn
         self.width = 0  # of the line drawn, to clear it
+        self.last: Optional[tuple[int, int]] = None  # the latest report
+        self.lock = threading.Lock()  # the ticker and the reports draw in turn
 
     def __call__(self, done: int, total: int) -> None:
+        self.last = (done, total)
         phases = self.phases
         if not phases.enabled:
             return
@@ -84,8 +117,25 @@ class PhaseProgress:
             return
         if self.shown_at is not None and now - self.shown_at < phases.interval and done < total:
             return
-        self.shown_at = now
-        self.draw(self.line(done, total, elapsed))
+        with self.lock:
+            self.shown_at = now
+            self.draw(self.line(done, total, elapsed))
+
+    def tick(self) -> None:
+        """Redraw the line from the latest report (the ticker calls this between reports)."""
+        phases = self.phases
+        now = phases.clock()
+        elapsed = now - self.started
+        if not phases.enabled or elapsed < phases.delay:
+            return
+        if self.shown_at is not None and phases.tick is not None and now - self.shown_at < phases.tick:
+            return
+        with self.lock:
+            self.shown_at = now
+            if self.last is None:
+                self.draw(f"{self.name}: {format_seconds(elapsed)} so far")
+            else:
+                self.draw(self.line(*self.last, elapsed))
 
     def line(self, done: int, total: int, elapsed: float) -> str:
         rate = done / elapsed if elapsed > 0 else 0.0
@@ -94,7 +144,7 @@ class PhaseProgress:
         else:
             text = f"{self.name}: {done}/{total} {self.unit}"
         text += f", {format_rate(rate)} {self.unit}/s"
-        if rate > 0 and done < total:
+        if rate > 0 and done < total and (total - done) / rate >= 0.5:  # "0 s left" says nothing
             left = format_seconds((total - done) / rate)
             text += f", at least {left} left" if self.open_ended else f", about {left} left"
         return text
@@ -106,11 +156,12 @@ class PhaseProgress:
         self.width = len(text)
 
     def clear(self) -> None:
-        if self.width:
-            stream = self.phases.stream
-            stream.write("\r" + " " * self.width + "\r")
-            stream.flush()
-            self.width = 0
+        with self.lock:
+            if self.width:
+                stream = self.phases.stream
+                stream.write("\r" + " " * self.width + "\r")
+                stream.flush()
+                self.width = 0
 
 
 class Phases:
@@ -119,7 +170,8 @@ class Phases:
     ``with phases.phase("f-vector", "faces") as progress: ...`` times the block under that
     name (a name used twice adds up) and gives the callback to hand to the library.
     ``open_ended=True`` says that ``total`` is only what is known so far (a search): the
-    line then says "found so far" and "at least".  ``enabled`` defaults to ``stream.isatty()``.
+    line then says "found so far" and "at least".  ``enabled`` defaults to ``stream.isatty()``;
+    ``tick``: seconds between the ticker's redraws (``None``: no ticker thread).
     ``started`` is when the command's clock started (the entry point's start, so that the
     total is the wall time; the time before the first phase is listed as ``start-up``).
     """
@@ -132,12 +184,14 @@ class Phases:
         started: Optional[float] = None,
         delay: float = 2.0,
         interval: float = 0.25,
+        tick: Optional[float] = 1.0,
     ):
         self.stream = sys.stderr if stream is None else stream
         self.enabled = _isatty(self.stream) if enabled is None else enabled
         self.clock = clock
         self.delay = delay
         self.interval = interval
+        self.tick = tick
         now = clock()
         self.started = now if started is None else started
         self.times: dict[str, float] = {}
@@ -147,9 +201,25 @@ class Phases:
     @contextmanager
     def phase(self, name: str, unit: str = "steps", open_ended: bool = False) -> Iterator[PhaseProgress]:
         progress = PhaseProgress(self, name, unit, open_ended)
+        stop = threading.Event()
+        ticker = None
+        if self.enabled and self.tick is not None:
+            interval = self.tick
+
+            def run() -> None:
+                while not stop.wait(interval):
+                    progress.tick()
+
+            ticker = threading.Thread(target=run, name=f"progress of {name}", daemon=True)
+            _ticking.add(progress)
+            ticker.start()
         try:
             yield progress
         finally:
+            stop.set()
+            if ticker is not None:
+                ticker.join()
+                _ticking.discard(progress)
             progress.clear()
             self.times[name] = self.times.get(name, 0.0) + (self.clock() - progress.started)
 
