@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import re
+import sys
 from pathlib import Path
 
 import pytest
@@ -22,15 +23,22 @@ def _require(module: str):
 
 
 @pytest.fixture(scope="module")
-def kernel():
+def kernel(tmp_path_factory):
     """One Jupyter kernel for all the notebooks (starting one costs seconds); each notebook
-    begins with ``%reset -f`` so none sees another's variables."""
+    begins with ``%reset -f`` so none sees another's variables.  The kernel is this very
+    interpreter (``.venv/bin/python`` after ``bash scripts/setup``), whatever other kernels
+    named ``python3`` the machine has (Debian's python3-ipykernel has one on /usr/bin/python3)."""
     _require("nbformat")
     _require("nbclient")
     _require("matplotlib")
+    from jupyter_client.kernelspec import KernelSpecManager
     from jupyter_client.manager import KernelManager
 
-    manager = KernelManager(kernel_name="python3")
+    specs = tmp_path_factory.mktemp("kernels")
+    (specs / "python3").mkdir()
+    argv = [sys.executable, "-m", "ipykernel_launcher", "-f", "{connection_file}"]
+    (specs / "python3" / "kernel.json").write_text(json.dumps({"argv": argv, "display_name": "Python 3", "language": "python"}))
+    manager = KernelManager(kernel_name="python3", kernel_spec_manager=KernelSpecManager(kernel_dirs=[str(specs)]))
     manager.start_kernel(cwd=str(NOTEBOOKS))
     yield manager
     manager.shutdown_kernel(now=True)
@@ -100,6 +108,15 @@ def test_notebooks_use_only_public_names(name):
     for dotted in re.findall(r"\bhyperfan((?:\.\w+)+)", code):
         first = dotted.split(".")[1]
         assert first in public or first in ("library", "plot", "secondary", "cli", "surface"), f"hyperfan{dotted}"
+
+
+def test_the_kernel_is_this_interpreter(kernel):
+    import nbformat
+    from nbclient import NotebookClient
+
+    notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("import sys; print(sys.executable)")])
+    NotebookClient(notebook, km=kernel, timeout=60, kernel_name="python3").execute()
+    assert notebook.cells[0].outputs[0]["text"].strip() == sys.executable
 
 
 def test_every_notebook_is_tested():
