@@ -104,7 +104,7 @@ def test_a_fresh_clone_follows_the_readme(tmp_path):
     fan_file = clone / first.split(" -o ")[1].split()[0]
     assert len(json.loads(fan_file.read_text())["maximal_cones"]) == 47
     where = subprocess.run([str(clone / ".venv" / "bin" / "python"), "-c", "import hyperfan, hyperfan.polyhedra._motzkin as m; print(hyperfan.__file__); print(m.__file__)"],
-                           cwd="/", capture_output=True, text=True, timeout=60)
+                           cwd="/", env=env, capture_output=True, text=True, timeout=60)  # env: no PYTHONPATH of ours
     assert where.returncode == 0, where.stderr
     assert all(line.startswith(str(clone) + "/") for line in where.stdout.split()), where.stdout  # the clone's own code and build
 
