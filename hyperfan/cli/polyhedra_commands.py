@@ -10,6 +10,7 @@ from ..errors import FormatError
 from ..io import atomic_write, read_fan
 from ..polyhedra.polytopal import check_certificate, polytopality
 from ..polyhedra.verify import verify
+from .progress import add_quiet_argument
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -24,6 +25,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     check.add_argument("fan", help="fan file: hyperfan JSON, streamed .jsonl or --orbits file, polymake JSON (PolyhedralFan) or gfan text")
     check.add_argument("--support", choices=["complete", "orthant", "none"], help="the support to check against ('none': only the fan axioms)")
     check.add_argument("--json", action="store_true", help="print the report as JSON")
+    add_quiet_argument(check)
     check.set_defaults(func=run_verify)
 
     poly = subparsers.add_parser(
@@ -36,13 +38,16 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     poly.add_argument("fan", help="fan file: hyperfan JSON, streamed .jsonl or --orbits file, polymake JSON (PolyhedralFan) or gfan text")
     poly.add_argument("--certificate", metavar="FILE", help="write the certificate (heights and polyhedron, or a Farkas certificate) to FILE")
     poly.add_argument("--check", metavar="CERTIFICATE", help="instead of deciding, check an existing certificate against FAN (exit 2 if it proves nothing)")
+    add_quiet_argument(poly)
     poly.set_defaults(func=run_polytopal)
 
 
 def run_verify(args: argparse.Namespace) -> int:
-    fan = read_fan(args.fan)
+    with args.phases.phase("reading"):
+        fan = read_fan(args.fan)
     support = fan.support if args.support is None else args.support
-    report = verify(fan, support=None if support == "none" else support)
+    with args.phases.phase("verify", "checks") as progress:
+        report = verify(fan, support=None if support == "none" else support, progress=progress)
     if args.json:
         print(json.dumps(report.to_data(), indent=1))
     else:
@@ -51,7 +56,8 @@ def run_verify(args: argparse.Namespace) -> int:
 
 
 def run_polytopal(args: argparse.Namespace) -> int:
-    fan = read_fan(args.fan)
+    with args.phases.phase("reading"):
+        fan = read_fan(args.fan)
     if args.check:
         try:
             data = json.loads(Path(args.check).read_text())
@@ -62,7 +68,8 @@ def run_polytopal(args: argparse.Namespace) -> int:
         proved = check_certificate(fan, data)
         print(proved)
         return 0 if data.get("polytopal") is True else 1
-    result = polytopality(fan)
+    with args.phases.phase("polytopal", "steps") as progress:
+        result = polytopality(fan, progress=progress)
     if result.polytopal:
         print(f"polytopal: the inner normal fan of a polyhedron with {len(fan)} vertices (heights checked exactly)")
     elif result.reason == "not polytopal":

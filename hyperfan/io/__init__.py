@@ -126,13 +126,13 @@ def parse_fan(text: str, name: str = "<string>") -> Any:
     return fan
 
 
-def to_text(fan: Any, format: str = "hyperfan", command: str | None = None, support: Any = None) -> str:
+def to_text(fan: Any, format: str = "hyperfan", command: str | None = None, support: Any = None, progress: Any = None) -> str:
     """The text of ``fan`` in ``format`` (``hyperfan``, ``orbits``, ``polymake`` or ``gfan``;
     the stream is written by :func:`write_fan`)."""
     if format == "hyperfan":
         from .fan_json import fan_to_data
 
-        return json.dumps(fan_to_data(fan, command, support), separators=(",", ":")) + "\n"
+        return json.dumps(fan_to_data(fan, command, support, progress), separators=(",", ":")) + "\n"
     if format == "orbits":
         from .orbits import orbits_to_data
 
@@ -148,8 +148,11 @@ def to_text(fan: Any, format: str = "hyperfan", command: str | None = None, supp
     raise InputError(f"unknown fan format {format!r}: use one of {', '.join(FORMATS)}")
 
 
-def write_fan(fan: Any, path: str | Path, format: str = "hyperfan", command: str | None = None, support: Any = None) -> None:
-    """Write ``fan`` to ``path`` atomically in ``format`` (see the module docstring)."""
+def write_fan(fan: Any, path: str | Path, format: str = "hyperfan", command: str | None = None, support: Any = None,
+              progress: Any = None) -> None:
+    """Write ``fan`` to ``path`` atomically in ``format`` (see the module docstring);
+    ``progress(cones done, cones)`` while a surface fan's cones are converted (hyperfan's
+    JSON)."""
     if format == "jsonl":
         from ..secondary.traversal import SurfaceFan
         from .stream import write_fan_stream
@@ -160,5 +163,5 @@ def write_fan(fan: Any, path: str | Path, format: str = "hyperfan", command: str
         return
     if format not in FORMATS:
         raise InputError(f"unknown fan format {format!r}: use one of {', '.join(FORMATS)}")
-    text = to_text(fan, format, command, support)
+    text = to_text(fan, format, command, support, progress)
     atomic_write(path, text)

@@ -26,6 +26,7 @@ from ..errors import FormatError
 from ..numbers import format_rational, parse_rational
 from ..polyhedra.cone import Cone
 from ..polyhedra.fan import Fan, FanCone, FanFacet
+from ..progress import ProgressCallback, every
 
 FORMAT = "hyperfan-fan/1"
 
@@ -41,14 +42,15 @@ def support_to_data(support: Any) -> Any:
     return {"inequalities": [list(a) for a in support.facets], "equations": [list(e) for e in support.equations]}
 
 
-def fan_to_data(fan: Fan, command: str | None = None, support: Any = None) -> dict[str, Any]:
+def fan_to_data(fan: Fan, command: str | None = None, support: Any = None, progress: ProgressCallback | None = None) -> dict[str, Any]:
     """The ``hyperfan-fan/1`` object of any fan (with the surface or planar keys when it is
-    a secondary fan); ``support`` overrides the fan's own."""
+    a secondary fan); ``support`` overrides the fan's own; ``progress(cones done, cones)`` is
+    called as a surface fan's cones are converted."""
     from ..planar.fan import PlanarFan
     from ..secondary.traversal import SurfaceFan
 
     if isinstance(fan, SurfaceFan):
-        return _surface_fan_data(fan, command)
+        return _surface_fan_data(fan, command, progress)
     if isinstance(fan, PlanarFan):
         return _planar_fan_data(fan, command)
     data: dict[str, Any] = {
@@ -65,12 +67,15 @@ def fan_to_data(fan: Fan, command: str | None = None, support: Any = None) -> di
     return data
 
 
-def _surface_fan_data(fan: Any, command: str | None) -> dict[str, Any]:
+def _surface_fan_data(fan: Any, command: str | None, progress: ProgressCallback | None = None) -> dict[str, Any]:
     from ..secondary.traversal import epstein_penner_cells, format_cycle
     from ..surface.formats import to_data
 
     cones = []
-    for c in fan.fan_cones:
+    report = every(progress, 64)
+    for done, c in enumerate(fan.fan_cones, 1):
+        if report is not None:
+            report(done, len(fan.fan_cones))
         cones.append(
             {
                 "rays": sorted(c.ray_indices),

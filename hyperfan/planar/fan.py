@@ -39,7 +39,7 @@ import math
 import time
 from collections import deque
 from dataclasses import dataclass
-from typing import Any, Callable, Optional, Sequence
+from typing import Any, Optional, Sequence
 
 from ..cached import cached_property
 from ..errors import InputError, InternalError
@@ -54,11 +54,11 @@ from .double_description import pointed_cone_rays
 from .lower_hull import PerturbedHeights, lower_hull_triangulation
 from .points import PointConfiguration
 from .triangulation import Triangulation, sparse_to_dense
+from ..progress import ProgressCallback
 
 __all__ = ["PlanarFan", "secondary_fan", "quotient_cone"]
 
 IntVector = tuple[int, ...]
-ProgressCallback = Callable[[int, int], None]
 
 
 @dataclass

@@ -10,11 +10,14 @@ they are missing.
     graph of the maximal cones (5 or more): :mod:`.fan_pictures`.
 ``write_fan_html(fan, "fan.html")``
     the interactive 3D view for 4 punctures, one self-contained HTML file: :mod:`.fan3d`.
-``FanSection(fan)``
-    the exact section of a fan by the simplex that the pictures draw (polygons, polytopes,
-    flip counts): :mod:`.fan_geometry`.
 ``draw_surface(surface, "tri.png")``
     the glued triangles and the Poincaré disk with horocycles: :mod:`.surface_pictures`.
+``FanSection``, ``face_projection``
+    what the fan pictures draw, computed exactly before anything is drawn (of any fan, or of a fan
+    file; the projection of the 4-puncture pictures): :mod:`.fan_geometry`.
+
+Each picture's ``figure`` is closed in pyplot once drawn: a notebook shows it where it is
+displayed (``picture.figure``), once.
 """
 
 from __future__ import annotations

@@ -152,6 +152,11 @@ class FanSection:
         self.rays: tuple[tuple[int, ...], ...] = fan.rays
         self.cones = fan.fan_cones
         self.surface = getattr(fan, "surface", None)
+        # a planar point set's fan (or any fan with a lineality space): its cones live modulo
+        # the lineality space, and every wall is crossed by one bistellar flip (its circuit)
+        from ..planar.fan import PlanarFan
+
+        self.planar: bool = isinstance(fan, PlanarFan) or bool(fan.lineality)
         self.labels = cone_letters(len(self.cones))
 
     @property
@@ -183,11 +188,16 @@ class FanSection:
         self.__dict__["_interior"] = result
         return result
 
+    def flips_across(self, facet: Any) -> int:
+        """The number of flips crossing a facet takes: the edges weakly Delaunay on it
+        (surfaces), or the one bistellar flip along its circuit (planar fans)."""
+        return 1 if self.planar else len(facet.weakly_delaunay)
+
     def facet_flip_counts(self) -> dict[frozenset[int], tuple[int, ...]]:
         """For each interior facet, the number of edges weakly Delaunay on it as seen from each
         of its cones (sorted by cone index)."""
         return {
-            rays: tuple(len(f.weakly_delaunay) for _, f in sorted(sides, key=lambda s: s[0]))
+            rays: tuple(self.flips_across(f) for _, f in sorted(sides, key=lambda s: s[0]))
             for rays, sides in self.interior_facets().items()
         }
 
@@ -198,13 +208,15 @@ class FanSection:
         for rays, sides in self.interior_facets().items():
             cones = sorted({c for c, _ in sides})
             if len(cones) == 2:
-                edges.append((cones[0], cones[1], max(len(f.weakly_delaunay) for _, f in sides)))
+                edges.append((cones[0], cones[1], max(self.flips_across(f) for _, f in sides)))
         return sorted(edges)
 
     def triangulation_text(self, cone: int) -> str:
         tri = self.cones[cone].triangulation
-        if tri is None or not hasattr(tri, "num_punctures"):
+        if tri is None:
             return "?"
+        if not hasattr(tri, "num_punctures"):  # a planar triangulation: triangles of point indices
+            return " ".join("(" + ",".join(map(str, triangle)) + ")" for triangle in tri.triangles)
         from ..surface.formats import to_data
 
         text = to_data(tri)["triangulation"]

@@ -38,7 +38,7 @@ from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
-from .extras import pyplot, save_figure
+from .extras import detached, pyplot, save_figure
 from .fan_geometry import TRIANGLE, FanSection, face_projection, greedy_colouring, to_page
 
 __all__ = ["FanPicture", "plot_fan", "PALETTE", "SEVERAL_FLIPS_COLOUR"]
@@ -113,11 +113,13 @@ def plot_fan(
     if flips not in ("all", "several", "none"):
         raise ValueError(f"flips must be 'all', 'several' or 'none', not {flips!r}")
     data = FanSection.coerce(fan)
-    if data.surface is None:
-        flips = "none"  # only a surface fan's facets know their flips
+    if data.surface is None and not data.planar:
+        flips = "none"  # a plain fan in the orthant: its facets know no flips
     n = data.ambient_dim
     heading = _title(data) if title is None else title
-    if n == 3:
+    if data.planar:  # its cones live modulo the lineality space: no section by the simplex
+        picture = _dual_graph(data, flips, labels, triangulations, heading)
+    elif n == 3:
         picture = _section_triangle(data, flips, labels, triangulations, heading)
     elif n == 4:
         picture = _projections(data, flips, labels, face, heading)
@@ -127,6 +129,7 @@ def plot_fan(
         picture = _segment(data, labels, heading)
     if output is not None:
         picture.save(output)
+    detached(picture.figure)
     return picture
 
 
@@ -222,7 +225,7 @@ def _marks_on_both_sides(ax, data: FanSection, rays, p0, p1, picture: FanPicture
         nx, ny = -(p1[1] - p0[1]) / length, (p1[0] - p0[0]) / length
         if (cx - mx) * nx + (cy - my) * ny < 0:
             nx, ny = -nx, -ny
-        count = len(facet.weakly_delaunay)
+        count = data.flips_across(facet)
         offset = min(0.028 / magnification, 0.25 * length)
         _mark(ax, mx + offset * nx, my + offset * ny, str(count), count > 1,
               size=max(3.5, min(6.0, 50 * magnification * length)))
@@ -393,8 +396,9 @@ def _dual_graph(data: FanSection, flips: str, labels: bool, triangulations: bool
             picture.cone_labels.append(data.labels[index])
     ax.set_aspect("equal")
     ax.axis("off")
-    ax.set_title(heading + f"\ndual graph of the maximal cones ({data.ambient_dim} punctures): "
-                 "squares touch the orthant's boundary", fontsize=8)
+    where = (f"{data.ambient_dim} points)" if data.planar
+             else f"{data.ambient_dim} punctures): squares touch the orthant's boundary")
+    ax.set_title(heading + f"\ndual graph of the maximal cones ({where}", fontsize=8)
     if triangulations:
         picture.key = [f"{data.labels[i]}: {data.triangulation_text(i)}" for i in range(len(data.cones))]
     return picture

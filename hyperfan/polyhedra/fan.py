@@ -267,15 +267,24 @@ class Fan:
         """Numbers of cones of dimensions ``lineality_dim + 1 .. dim`` (polymake's ``F_VECTOR``:
         without the minimal cone), counted without holding every face
         (:func:`.face_lattice.fan_f_vector`) unless :attr:`faces` is known already."""
+        return self.count_faces()
+
+    def count_faces(self, progress: Any = None) -> tuple[int, ...]:
+        """:attr:`f_vector`, computed now (once) with ``progress(faces done, faces known)``."""
+        if "f_vector" in self.__dict__:
+            return self.__dict__["f_vector"]
         bottom = self.lineality_dim
         if "faces" in self.__dict__:
             counts = [0] * (self.dim - bottom)
             for dim in self.faces.values():
                 counts[dim - bottom - 1] += 1
-            return tuple(counts)
-        with paused_garbage_collector():
-            by_dim = fan_f_vector(self._cones_for_faces(), bottom, bottom + 1)
-        return tuple(by_dim.get(d, 0) for d in range(bottom + 1, self.dim + 1))
+            result = tuple(counts)
+        else:
+            with paused_garbage_collector():
+                by_dim = fan_f_vector(self._cones_for_faces(), bottom, bottom + 1, progress)
+            result = tuple(by_dim.get(d, 0) for d in range(bottom + 1, self.dim + 1))
+        self.__dict__["f_vector"] = result
+        return result
 
     def _cones_for_faces(self) -> Iterable[tuple[tuple[int, ...], int, list[frozenset[int]]]]:
         if self.full_dimensional:  # every maximal cone has the ambient dimension: no rank to compute

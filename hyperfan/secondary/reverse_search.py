@@ -30,7 +30,7 @@ True
 from __future__ import annotations
 
 import time
-from typing import Any, Callable, Sequence
+from typing import Any, Sequence
 
 from ..errors import InternalError
 from ..surface.formats import from_data, to_data
@@ -40,6 +40,7 @@ from .parent_rule import faces_root, parent_facet
 from .records import ConeRecord
 from .traversal import SurfaceFan, first_maximal_cone
 from .triangulation_cone import TriangulationCone
+from ..progress import ProgressCallback
 
 __all__ = ["root_of", "expand", "explore", "explore_task", "reverse_search_fan", "triangulation_fingerprint"]
 
@@ -147,9 +148,6 @@ def explore_task(payload: tuple[Task, IntVector, int | None, bool, str]) -> tupl
     roots, q, budget, inspect, backend = payload
     records, left = explore(roots, q, budget, inspect, backend)
     return [r.to_json() for r in records], left
-
-
-ProgressCallback = Callable[[int, int], None]
 
 
 def reverse_search_fan(surface: DecoratedTriangulation, progress: ProgressCallback | None = None) -> SurfaceFan:

@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import time
 from collections import deque
-from typing import Any, Callable, Optional, Sequence
+from typing import Any, Optional, Sequence
 
 from ..errors import InputError, InternalError
 from ..gc_pause import paused_garbage_collector
@@ -34,6 +34,7 @@ from ..polyhedra.fan_builder import FanBuilder
 from ..surface.delaunay import PerturbedWeight, flip_to_delaunay
 from ..surface.triangulation import DecoratedTriangulation, half_edge_label
 from .triangulation_cone import TriangulationCone
+from ..progress import ProgressCallback
 
 __all__ = ["SurfaceFan", "secondary_fan", "first_maximal_cone", "epstein_penner_cells"]
 
@@ -88,11 +89,12 @@ class SurfaceFan(Fan):
     full_dimensional = True
 
     def __init__(self, surface: DecoratedTriangulation, rays: Sequence[IntVector], cones: Sequence[FanCone], seconds: float = 0.0,
-                 orbits: Any = None):
+                 orbits: Any = None, crossings: int | None = None):
         self._init_known(rays, cones, (), surface.num_punctures)
         self.surface = surface
         self.seconds = seconds
         self.orbits = orbits
+        self.crossings = crossings  # facets crossed by the flip algorithm (and checked), if known
 
     def __repr__(self) -> str:
         return f"<SurfaceFan of {self.surface!r}: {len(self.fan_cones)} maximal cones, {len(self.rays)} rays, f-vector {self.f_vector}>"
@@ -173,9 +175,6 @@ def first_maximal_cone(surface: DecoratedTriangulation) -> DecoratedTriangulatio
     return start
 
 
-ProgressCallback = Callable[[int, int], None]
-
-
 def secondary_fan(
     surface: DecoratedTriangulation, progress: ProgressCallback | None = None, cross_every_facet: bool = False
 ) -> SurfaceFan:
@@ -186,7 +185,8 @@ def secondary_fan(
     every interior facet of a fan lies in exactly two maximal cones.  So a fan with ``N``
     maximal cones costs ``N - 1`` crossings.  ``cross_every_facet=True`` crosses every
     interior facet anyway and checks that it arrives where the fan structure says (slower;
-    a self-test).  ``progress(done, known)`` is called after each maximal cone.
+    a self-test; :attr:`SurfaceFan.crossings` counts them).  ``progress(done, known)`` is
+    called after each maximal cone (``known`` grows as cones are found).
     """
     with paused_garbage_collector():
         return _secondary_fan(surface, progress, cross_every_facet)
@@ -209,6 +209,7 @@ def _secondary_fan(surface: DecoratedTriangulation, progress: ProgressCallback |
 
     discover(start)
     facets: list[list[FanFacet]] = []
+    crossings = 0
     while queue:
         current = queue.popleft()
         tc = found[current]
@@ -225,6 +226,7 @@ def _secondary_fan(surface: DecoratedTriangulation, progress: ProgressCallback |
                 records.append(FanFacet(rays, normal, others[0], weak))  # crossed from the other side
                 continue
             other, flips = tc.cross(i)
+            crossings += 1
             neighbour = builder.find(other.cone.rays)
             if neighbour is not None:
                 if neighbour not in others:
@@ -240,7 +242,9 @@ def _secondary_fan(surface: DecoratedTriangulation, progress: ProgressCallback |
         tc.release_crossing_data()
         if progress is not None:
             progress(len(facets), len(found))
-    return _canonical_fan(surface, builder, found, facets, time.perf_counter() - started)
+    fan = _canonical_fan(surface, builder, found, facets, time.perf_counter() - started)
+    fan.crossings = crossings
+    return fan
 
 
 def _canonical_fan(surface, builder: FanBuilder, found, facets, seconds) -> SurfaceFan:

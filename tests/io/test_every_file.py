@@ -89,8 +89,8 @@ def test_every_fan_command_accepts_it(written, name, tmp_path, capsys):
     require_module("matplotlib.pyplot").close("all")  # type: ignore[attr-defined]
     assert (tmp_path / "fan.png").read_bytes()[:4] == b"\x89PNG"
     out = capsys.readouterr().out
-    if kind == "planar":  # six heights: the dual graph, without flip counts (a planar fan has none)
-        assert out.startswith("dual graph of 14 maximal cones") and "0 facet marks" in out
+    if kind == "planar":  # six heights: the dual graph, one bistellar flip across each of its 21 walls
+        assert out.startswith("dual graph of 14 maximal cones") and "21 facet marks, 0 not 1" in out
     else:
         assert out.startswith("projection of 47 maximal cones")
 
