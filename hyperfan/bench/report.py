@@ -349,9 +349,9 @@ def report_csv(report: dict[str, Any]) -> str:
 
 
 def load_report(path: str | Path) -> dict[str, Any]:
-    import json
+    from ..limits import load_json
 
-    return json.loads(Path(path).read_text())
+    return load_json(Path(path).read_bytes(), str(path))
 
 
 def command_line(argv: Sequence[str]) -> str:

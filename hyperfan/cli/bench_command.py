@@ -22,7 +22,8 @@ from pathlib import Path
 
 from ..errors import InputError
 from ..numbers import available_backends
-from .fan_command import check_writable
+from .arguments import positive_int
+from .output_paths import check_output_path
 
 DEFAULT_SURFACES = ["tetrahedron", "tetrahedron_generic", "torus3_polymake", "square_torus", "sphere5"]
 QUICK_SURFACES = ["thrice_punctured_sphere", "tetrahedron"]
@@ -54,9 +55,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         + ",".join(QUICK_SURFACES)
         + "}.json)",
     )
-    bench.add_argument("--repeat", type=int, help="timed runs per backend and workload (default 3, with --quick 1)")
-    bench.add_argument("--flips", type=int, help="length of the Ptolemy flip sequence in the table (default 1000, --quick 60)")
-    bench.add_argument("--series-flips", type=int, help="length of the flip series for the plot (default 2000, --quick 100)")
+    bench.add_argument("--repeat", type=positive_int, help="timed runs per backend and workload (default 3, with --quick 1)")
+    bench.add_argument("--flips", type=positive_int, help="length of the Ptolemy flip sequence in the table (default 1000, --quick 60)")
+    bench.add_argument("--series-flips", type=positive_int, help="length of the flip series for the plot (default 2000, --quick 100)")
     bench.add_argument("--json", metavar="FILE", help="also write the whole report (machine, command, every timing, the flip series) as JSON")
     bench.add_argument("--csv", metavar="FILE", help="also write the table as CSV (one row per workload)")
     bench.add_argument("--output-dir", metavar="DIR",
@@ -73,9 +74,13 @@ def run_bench(args: argparse.Namespace) -> int:
     if args.table:
         try:
             report = bench_report.load_report(args.table)
-        except (OSError, ValueError) as error:
-            raise InputError(f"cannot read {args.table}: {error}") from None
-        print(bench_report.format_markdown(report) if args.markdown else bench_report.format_table(report))
+        except OSError as error:
+            raise InputError(f"cannot read {args.table}: {error.strerror}") from None
+        try:
+            table = bench_report.format_markdown(report) if args.markdown else bench_report.format_table(report)
+        except (KeyError, TypeError, AttributeError, IndexError, ValueError) as error:
+            raise InputError(f"{args.table}: not a report of hyperfan bench ({type(error).__name__}: {error})") from None
+        print(table)
         return 0
     from ..bench.workloads import default_workloads
 
@@ -95,8 +100,8 @@ def run_bench(args: argparse.Namespace) -> int:
             raise InputError(f"--output-dir {args.output_dir}: no such folder")
         json_path = json_path or str(Path(args.output_dir) / "backends.json")
         csv_path = csv_path or str(Path(args.output_dir) / "backends.csv")
-    for path in (json_path, csv_path):
-        check_writable(path)
+    for path, option in ((json_path, "--json"), (csv_path, "--csv")):
+        check_output_path(path, option)
     repeats = args.repeat or (1 if args.quick else 3)
     if repeats < 1:
         raise InputError("--repeat must be at least 1")

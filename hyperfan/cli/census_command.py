@@ -8,6 +8,7 @@ from dataclasses import asdict
 
 from ..secondary.census import format_table, read_spec, run_census
 from ..io.atomic import atomic_write
+from .arguments import positive_int
 from .progress import add_quiet_argument
 
 
@@ -22,7 +23,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "non-commuting flips, triangulations met with lower-dimensional or empty cones, polytopality certificate.",
     )
     census.add_argument("spec", help="census spec file (JSON; the format: docs/census.md)")
-    census.add_argument("-j", "--jobs", type=int, help="worker processes (default: the spec's \"jobs\", else 1)")
+    census.add_argument("-j", "--jobs", type=positive_int, help="worker processes (default: the spec's \"jobs\", else 1)")
     census.add_argument("-o", "--output", help="also write the rows as JSON to this file")
     census.add_argument("--markdown", help="also write the table to this Markdown file")
     add_quiet_argument(census)

@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import argparse
-import os
 import shlex
 
 from ..numbers import DEFAULT_BACKEND, available_backends
-from ..errors import FormatError, InternalError
+from ..errors import InternalError
 from ..io import write_fan
+from ..limits import check_surface
 from ..secondary.traversal import secondary_fan
 from .progress import add_quiet_argument
 from .fan_scale import add_scale_arguments, run_scale, uses_scale
@@ -44,17 +44,6 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     fan.set_defaults(func=run_fan)
 
 
-def check_writable(path: str | None) -> None:
-    """Refuse an output path that cannot be written, before any long computation."""
-    if path is None:
-        return
-    folder = os.path.dirname(os.path.abspath(path))
-    if not os.path.isdir(folder):
-        raise FormatError(f"cannot write {path}: the folder {folder} does not exist")
-    if not os.access(folder, os.W_OK):
-        raise FormatError(f"cannot write {path}: the folder {folder} is not writable")
-
-
 def output_format(args: argparse.Namespace) -> str:
     """The format ``-o`` writes: ``--format``, else the stream for a ``.jsonl`` name, else
     hyperfan's JSON."""
@@ -65,9 +54,9 @@ def output_format(args: argparse.Namespace) -> str:
 
 def run_fan(args: argparse.Namespace) -> int:
     phases = args.phases
-    check_writable(args.output)
     with phases.phase("reading"):
         surface = read_surface(args.surface)
+        check_surface(surface, args.surface)
         if surface.backend.name != args.arithmetic:
             surface = surface.with_backend(args.arithmetic)
     if uses_scale(args):

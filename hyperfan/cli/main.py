@@ -3,8 +3,20 @@
 Each subcommand lives in a module of this package with a function ``register(subparsers)``
 that adds its parser and sets ``func`` to a function ``(args) -> exit status``; :data:`COMMANDS`
 names the module of each, and only the module of the command being run is imported (start-up
-time matters for a command-line tool).  Exit statuses: 0 success, 1 a negative answer (not a
-fan, not polytopal), 2 bad input.
+time matters for a command-line tool).  The exit statuses (the table is in ``docs/limits.md``):
+
+=====  =====================================================================
+0      success
+1      a negative answer: not a fan (``verify``), not polytopal (``polytopal``)
+2      bad input: a file, argument, spec or output path, or past a limit; the message names it
+3      an internal error (a bug in hyperfan): one line asking for a report
+130    interrupted (Ctrl-C)
+141    standard output was a closed pipe (``hyperfan fan X | head``)
+=====  =====================================================================
+
+Every command takes the options of :mod:`hyperfan.limits` (``--max-digits``, ``--max-dim``,
+``--max-cones``), and its output paths are checked before it starts
+(:mod:`.output_paths`).
 """
 
 from __future__ import annotations
@@ -19,6 +31,9 @@ from typing import NoReturn, Sequence
 
 from .. import __version__
 from ..errors import HyperfanError, InputError
+from ..limits import LIMITS
+from .arguments import positive_int
+from .output_paths import check_output_options
 from .progress import Phases
 
 STARTED = time.perf_counter()  # the console script's wall time counts from here (see Phases)
@@ -50,7 +65,20 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     modules = [COMMANDS[command]] if command in COMMANDS else list(dict.fromkeys(COMMANDS.values()))
     for name in modules:
         importlib.import_module(f"{__package__}.{name}").register(subparsers)
+    for command_parser in subparsers.choices.values():
+        _add_limit_arguments(command_parser)
     return parser
+
+
+def _add_limit_arguments(parser: argparse.ArgumentParser) -> None:
+    """``--max-digits``, ``--max-dim``, ``--max-cones`` (:mod:`hyperfan.limits`, docs/limits.md)."""
+    limits = parser.add_argument_group("limits (docs/limits.md)")
+    limits.add_argument("--max-digits", type=positive_int, metavar="N", default=LIMITS.digits,
+                        help=f"refuse numbers of more than N digits in a file (default {LIMITS.digits:,})")
+    limits.add_argument("--max-dim", type=positive_int, metavar="N", default=LIMITS.dimension,
+                        help=f"refuse fans of ambient dimension, and surfaces of edges, above N (default {LIMITS.dimension:,})")
+    limits.add_argument("--max-cones", type=positive_int, metavar="N", default=LIMITS.cones,
+                        help=f"refuse a computation estimated at more than N maximal cones (default {LIMITS.cones:,})")
 
 
 def main(argv: Sequence[str] | None = None, started: float | None = None) -> int:
@@ -64,24 +92,41 @@ def main(argv: Sequence[str] | None = None, started: float | None = None) -> int
     parser = build_parser(next((a for a in argv if not a.startswith("-")), None))
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
-        parser.print_help()
+        parser.print_usage(sys.stderr)
+        print("hyperfan: error: name a command (hyperfan --help lists them)", file=sys.stderr)
         return 2
     args.argv = argv  # the command line, as the files a command writes record it
     quiet = getattr(args, "quiet", False)
     args.phases = Phases(sys.stderr, enabled=not quiet and sys.stderr.isatty(), started=started, delay=_progress_delay())
+    defaults = (LIMITS.digits, LIMITS.dimension, LIMITS.cones)
+    LIMITS.digits, LIMITS.dimension, LIMITS.cones = args.max_digits, args.max_dim, args.max_cones
     try:
+        check_output_options(args)
         return int(args.func(args) or 0)
     except InputError as error:
         print(f"hyperfan {args.command}: error: {error}", file=sys.stderr)
         return 2
-    except HyperfanError as error:
-        print(f"hyperfan {args.command}: internal error (please report): {error}", file=sys.stderr)
-        return 3
+    except BrokenPipeError:
+        raise  # run() ends a closed pipe with status 141
+    except OSError as error:  # a file the command reads or writes (a full disk, a permission)
+        where = f" {error.filename}" if error.filename else ""
+        print(f"hyperfan {args.command}: error:{where} {error.strerror or error}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print(f"hyperfan {args.command}: interrupted", file=sys.stderr)
         return 130
+    except Exception as error:  # a bug: one line, its own status, never 1
+        kind = "" if isinstance(error, HyperfanError) else f"{type(error).__name__}: "
+        print(f"hyperfan {args.command}: internal error, please report it with the command line: {kind}{error}",
+              file=sys.stderr)
+        if os.environ.get("HYPERFAN_TRACEBACK"):
+            raise
+        return INTERNAL_ERROR_STATUS
+    finally:
+        LIMITS.digits, LIMITS.dimension, LIMITS.cones = defaults
 
 
+INTERNAL_ERROR_STATUS = 3  # an internal error: never 1, which is a verdict (not a fan, not polytopal)
 CLOSED_PIPE_STATUS = 141  # 128 + SIGPIPE: what the shell reports for a C tool writing into a closed pipe
 
 

@@ -7,6 +7,7 @@ import shlex
 
 from ..planar.fan import secondary_fan
 from ..io import write_fan
+from ..limits import check_points
 from ..planar.formats import read_points
 from ..planar.secondary_polytope import check_normal_fan
 from .fan_command import print_summary
@@ -35,6 +36,7 @@ def run_planar(args: argparse.Namespace) -> int:
     phases = args.phases
     with phases.phase("reading"):
         config = read_points(args.points)
+        check_points(config.num_points, args.points)
     with phases.phase("traversal", "cones", open_ended=True) as progress:
         fan = secondary_fan(config, progress=progress)
     with phases.phase("f-vector"):

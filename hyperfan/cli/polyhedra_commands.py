@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import argparse
 import json
-from pathlib import Path
 
 from ..errors import FormatError
 from ..io import atomic_write, read_fan
+from ..secondary.checkpoint import read_json
 from ..polyhedra.polytopal import check_certificate, polytopality
 from ..polyhedra.verify import verify
 from .progress import add_quiet_argument
@@ -59,12 +59,9 @@ def run_polytopal(args: argparse.Namespace) -> int:
     with args.phases.phase("reading"):
         fan = read_fan(args.fan)
     if args.check:
-        try:
-            data = json.loads(Path(args.check).read_text())
-        except OSError as error:
-            raise FormatError(f"cannot read {args.check}: {error.strerror}") from None
-        except json.JSONDecodeError as error:
-            raise FormatError(f"{args.check}: malformed JSON at line {error.lineno}: {error.msg}") from None
+        data = read_json(args.check)
+        if not isinstance(data, dict):
+            raise FormatError(f"{args.check}: a certificate is a JSON object")
         proved = check_certificate(fan, data)
         print(proved)
         return 0 if data.get("polytopal") is True else 1

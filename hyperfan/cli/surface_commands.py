@@ -11,6 +11,7 @@ from ..numbers import format_rational
 from ..secondary.triangulation_cone import triangulation_cone
 from ..errors import InputError
 from ..surface import library
+from ..limits import check_dimension
 from ..surface.formats import FORMATS, dumps, read_surface, write_surface
 from ..surface.triangulation import DecoratedTriangulation, half_edge_label
 
@@ -88,10 +89,14 @@ def make_surface(args: argparse.Namespace) -> DecoratedTriangulation:
     if len(args.numbers) != len(names):
         wanted = f"{len(names)} number{'s' if len(names) != 1 else ''} ({', '.join(names)})" if names else "no numbers"
         raise InputError(f"{args.kind} takes {wanted}, got {len(args.numbers)}: {' '.join(map(str, args.numbers)) or 'none'}")
+    for name, number in zip(names, args.numbers):  # the edges grow with each: refuse before making them
+        check_dimension(number, args.kind, name)
     if args.lengths and args.seed is not None and args.kind != "random":
         raise InputError("give --lengths or --seed (random lengths), not both")
     if args.flips is not None and args.kind != "random":
         raise InputError("--flips is for 'random' surfaces")
+    if args.flips is not None and args.flips < 0:
+        raise InputError(f"--flips must be a whole number at least 0, not {args.flips}")
     numerators, denominators = _range(args.numerators, "--numerators"), _range(args.denominators, "--denominators")
     if args.kind == "random":
         if args.seed is None:

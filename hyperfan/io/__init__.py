@@ -36,6 +36,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import FormatError, InputError, InternalError
+from ..limits import check_digits, load_json
 
 __all__ = ["FORMATS", "read_fan", "parse_fan", "write_fan", "to_text", "atomic_write"]
 
@@ -63,9 +64,16 @@ def read_fan(path: str | Path) -> Any:
         raise FormatError(f"{path}: not a text file") from None
     if STREAM_FORMAT in first:
         try:
-            fan = fan_from_stream(path, check=False)  # verify, not the reader, judges the cones
-        except InternalError:  # not even a collection with at most two cones at a facet
-            fan = _plain_fan_of_stream(path)
+            try:
+                fan = fan_from_stream(path, check=False)  # verify, not the reader, judges the cones
+            except InternalError:  # not even a collection with at most two cones at a facet
+                fan = _plain_fan_of_stream(path)
+        except InputError as error:
+            if str(error).startswith(str(path)):
+                raise
+            raise FormatError(f"{path}: {error}") from None
+        except (KeyError, TypeError, ValueError, IndexError) as error:  # cones that are no cones of this surface
+            raise FormatError(f"{path}: the cone records do not fit the surface ({type(error).__name__}: {error})") from None
         fan.source_format = "jsonl"
         return fan
     try:
@@ -97,10 +105,7 @@ def parse_fan(text: str, name: str = "<string>") -> Any:
 
     try:
         if text.lstrip().startswith("{"):
-            try:
-                data = json.loads(text)
-            except json.JSONDecodeError as error:
-                raise FormatError(f"{name}: malformed JSON at line {error.lineno}: {error.msg}") from None
+            data = load_json(text, name)
             if not isinstance(data, dict):
                 raise FormatError(f"{name}: a fan file is a JSON object")
             if data.get("format") == fan_json.FORMAT:
@@ -115,6 +120,7 @@ def parse_fan(text: str, name: str = "<string>") -> Any:
                     f'"{orbits.ORBITS_FORMAT}" nor a polymake PolyhedralFan "_type")'
                 )
         elif gfan.looks_like_gfan(text):
+            check_digits(text, name)
             fan, kind = gfan.fan_from_gfan(text, name), "gfan"
         else:
             raise FormatError(f"{name}: not a fan file (hyperfan JSON or JSON lines, polymake JSON or gfan text)")

@@ -23,6 +23,7 @@ from typing import Any
 
 from .. import __version__
 from ..errors import FormatError
+from ..limits import check_dimension
 from ..numbers import format_rational, parse_rational
 from ..polyhedra.cone import Cone
 from ..polyhedra.fan import Fan, FanCone, FanFacet
@@ -183,6 +184,7 @@ def fan_from_data(data: dict[str, Any], name: str = "<data>") -> Fan:
     dim = data["ambient_dim"]
     if not isinstance(dim, int) or isinstance(dim, bool) or dim < 0:
         raise FormatError(f'{name}: "ambient_dim" must be a non-negative integer')
+    check_dimension(dim, name)
     try:
         if isinstance(data.get("cones"), list) and data.get("surface") is not None:
             return _surface_fan(data)

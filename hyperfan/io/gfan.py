@@ -17,6 +17,7 @@ import re
 from typing import Any, Iterable, Optional, Sequence
 
 from ..errors import FormatError
+from ..limits import check_dimension, load_json
 from ..numbers import parse_rational
 from ..numbers.linalg import kernel
 from ..polyhedra.fan import Fan
@@ -71,13 +72,18 @@ def fan_from_gfan(text: str, name: str = "<text>") -> Fan:
             raise FormatError(f"{name}: cannot read the cone {line!r} (expected {{0 1 2}})")
         cones.append([int(x) for x in match.group(1).split()])
     dim_lines = blocks.get("AMBIENT_DIM", [])
-    dim = int(dim_lines[0]) if dim_lines else None
+    dim = None
+    if dim_lines:
+        if len(dim_lines) != 1 or not re.fullmatch(r"[0-9]+", dim_lines[0]):
+            raise FormatError(f"{name}: AMBIENT_DIM must be one whole number, not {' '.join(dim_lines)!r}")
+        dim = int(dim_lines[0])
+        check_dimension(dim, name)
     fan = Fan(rows("RAYS"), cones, rows("LINEALITY_SPACE"), ambient_dim=dim)
     for line in text.splitlines():
         if line.startswith(_SUPPORT):
             try:
-                value = json.loads(line[len(_SUPPORT):])
-            except json.JSONDecodeError:
+                value = load_json(line[len(_SUPPORT):], name)
+            except FormatError:
                 raise FormatError(f"{name}: cannot read the support comment {line!r}") from None
             fan.support = support_from_data(value, fan.ambient_dim, name)
             break

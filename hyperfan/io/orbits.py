@@ -69,3 +69,7 @@ def fan_from_orbits(data: dict[str, Any], name: str = "<data>") -> SurfaceFan:
         return expand_orbits(surface, generators, representatives)
     except InternalError as error:  # the file's orbits, not hyperfan, are wrong
         raise FormatError(f"{name}: the orbits of its representatives are not a fan: {error}") from None
+    except (KeyError, TypeError, ValueError, IndexError) as error:
+        if isinstance(error, FormatError):
+            raise
+        raise FormatError(f"{name}: the orbits file does not fit its surface ({type(error).__name__}: {error})") from None

@@ -19,6 +19,7 @@ import json
 from typing import Any, Optional
 
 from ..errors import FormatError
+from ..limits import check_dimension
 from ..numbers import format_rational, parse_rational
 from ..polyhedra.cone import Cone
 from ..polyhedra.fan import Fan
@@ -39,6 +40,9 @@ def _matrix(value: Any, what: str, name: str) -> tuple[list[list[Any]], Optional
     for row in value:
         if isinstance(row, dict) and set(row) == {"cols"}:
             cols = row["cols"]
+            if not isinstance(cols, int) or isinstance(cols, bool) or cols < 0:
+                raise FormatError(f"{name}: {what}: \"cols\" must be a whole number, not {cols!r}")
+            check_dimension(cols, f"{name}: {what}", "number of columns")
         else:
             rows.append(row)
     result = []
@@ -50,6 +54,8 @@ def _matrix(value: Any, what: str, name: str) -> tuple[list[list[Any]], Optional
             for key, x in row.items():
                 if key == "cols":
                     continue
+                if not key.isdigit() or int(key) >= cols:
+                    raise FormatError(f"{name}: sparse row {len(result)} of {what}: the column {key!r} is not one of 0..{cols - 1}")
                 dense[int(key)] = parse_rational(x, what=f"{what} entry")
             result.append(dense)
         elif isinstance(row, list):
@@ -83,8 +89,9 @@ def fan_from_polymake(data: dict[str, Any], name: str = "<data>") -> Fan:
     dim = data.get("FAN_AMBIENT_DIM")
     if dim is None:
         dim = len(rays[0]) if rays else (ray_cols if ray_cols is not None else lin_cols)
-    if not isinstance(dim, int):
-        raise FormatError(f"{name}: cannot tell the ambient dimension (no FAN_AMBIENT_DIM)")
+    if not isinstance(dim, int) or isinstance(dim, bool) or dim < 0:
+        raise FormatError(f"{name}: cannot tell the ambient dimension (FAN_AMBIENT_DIM must be a whole number, not {dim!r})")
+    check_dimension(dim, name)
     fan = Fan(rays, _sets(data[cones_key], cones_key, name), lineality, ambient_dim=dim)
     if data.get("COMPLETE") is True:
         fan.support = "complete"

@@ -41,6 +41,7 @@ from typing import IO, Any, Iterator
 
 from .. import __version__
 from ..errors import FormatError
+from ..limits import check_dimension, load_json
 from ..polyhedra.face_lattice import fan_f_vector
 from ..secondary.assembly import assemble_fan
 from ..secondary.records import ConeRecord, records_of_fan
@@ -92,15 +93,15 @@ def read_stream(path: str | Path, require_end: bool = True) -> tuple[dict[str, A
     ``require_end=False``) or if the end line's count disagrees with the lines read.
     """
     handle = _open(path)
-    first = handle.readline()
     try:
-        head = json.loads(first)
-    except json.JSONDecodeError:
+        head = _header_of(handle.readline(), path)
+    except (FormatError, UnicodeDecodeError) as error:
         handle.close()
-        raise FormatError(f"{path}: line 1 is not JSON; expected a {STREAM_FORMAT} header") from None
-    if not isinstance(head, dict) or head.get("format") != STREAM_FORMAT:
-        handle.close()
-        raise FormatError(f"{path}: not a streamed fan file (expected \"format\": \"{STREAM_FORMAT}\" on line 1)")
+        if isinstance(error, UnicodeDecodeError):
+            raise FormatError(f"{path}: line 1 is not text (byte {error.start} is not UTF-8)") from None
+        raise
+
+    dim = head["ambient_dim"]
 
     def records() -> Iterator[ConeRecord]:
         count = 0
@@ -111,21 +112,56 @@ def read_stream(path: str | Path, require_end: bool = True) -> tuple[dict[str, A
                     if require_end:
                         raise FormatError(f"{path}: line {number} is cut off (the run was interrupted)")
                     return
-                try:
-                    data = json.loads(line)
-                except json.JSONDecodeError as error:
-                    raise FormatError(f"{path}: line {number}: malformed JSON: {error.msg}") from None
+                data = load_json(line, f"{path}: line {number}")
+                if not isinstance(data, dict):
+                    raise FormatError(f"{path}: line {number}: a cone record is a JSON object")
                 if data.get("end"):
                     if data.get("maximal_cones") != count:
                         raise FormatError(f"{path}: the end line counts {data.get('maximal_cones')} cones, the file has {count}")
                     ended = True
                     break
                 count += 1
-                yield ConeRecord.from_json(data)
+                yield _record(data, dim, f"{path}: line {number}")
         if require_end and not ended:
             raise FormatError(f"{path}: no end line: the fan is incomplete (resume the run from its checkpoint)")
 
     return head, records()
+
+
+def _header_of(first: str, path: str | Path) -> dict[str, Any]:
+    """The checked header line of a stream: its format, a surface object and the ambient
+    dimension (a whole number within :data:`~hyperfan.limits.LIMITS`)."""
+    try:
+        head = load_json(first, f"{path}: line 1")
+    except FormatError:
+        raise FormatError(f"{path}: line 1 is not JSON; expected a {STREAM_FORMAT} header") from None
+    if not isinstance(head, dict) or head.get("format") != STREAM_FORMAT:
+        raise FormatError(f"{path}: not a streamed fan file (expected \"format\": \"{STREAM_FORMAT}\" on line 1)")
+    dim = head.get("ambient_dim")
+    if not isinstance(dim, int) or isinstance(dim, bool) or dim < 0:
+        raise FormatError(f"{path}: line 1: the header needs \"ambient_dim\", a whole number, not {dim!r}")
+    check_dimension(dim, f"{path}: line 1")
+    if not isinstance(head.get("surface"), dict):
+        raise FormatError(f"{path}: line 1: the header needs \"surface\", a surface object")
+    return head
+
+
+def _record(data: dict[str, Any], dim: int, where: str) -> ConeRecord:
+    """The cone record of a line, its shape checked (rays of the ambient dimension, facets
+    with their keys); what the numbers mean, ``verify`` judges."""
+    rays = data.get("rays")
+    if not isinstance(rays, list) or not all(
+        isinstance(r, list) and len(r) == dim and all(isinstance(x, int) and not isinstance(x, bool) for x in r) for r in rays
+    ):
+        raise FormatError(f"{where}: \"rays\" must be a list of integer vectors of length {dim}")
+    try:
+        record = ConeRecord.from_json(data)
+    except (KeyError, TypeError, ValueError) as error:
+        what = f"the key {error}" if isinstance(error, KeyError) else str(error)
+        raise FormatError(f"{where}: a malformed cone record ({type(error).__name__}: {what})") from None
+    if any(not all(isinstance(i, int) and 0 <= i < len(rays) for i in facet[1]) for facet in record.facets):
+        raise FormatError(f"{where}: a facet's \"rays\" must be indices into the cone's {len(rays)} rays")
+    return record
 
 
 def is_stream_file(path: str | Path) -> bool:

@@ -19,12 +19,12 @@ Fan files are written and read by :mod:`hyperfan.io` (``fan.write(path, format=.
 
 from __future__ import annotations
 
-import json
 import re
 from pathlib import Path
 from typing import Any
 
 from ..errors import FormatError, NumberError, PointConfigurationError
+from ..limits import check_digits, load_json
 from .points import PointConfiguration
 
 __all__ = [
@@ -73,15 +73,14 @@ def read_points(path: str | Path) -> PointConfiguration:
     """A point configuration from a POINTS file (text or JSON, told apart by the first
     character)."""
     try:
-        text = Path(path).read_text()
+        text = Path(path).read_text(encoding="utf-8")
     except OSError as error:
         raise FormatError(f"cannot read {path}: {error.strerror}") from None
+    except UnicodeDecodeError as error:
+        raise FormatError(f"{path}: not a text file (byte {error.start} is not UTF-8)") from None
     if text.lstrip().startswith("{"):
-        try:
-            data = json.loads(text)
-        except json.JSONDecodeError as error:
-            raise FormatError(f"{path}: malformed JSON at line {error.lineno}: {error.msg}") from None
-        return points_from_data(data, str(path))
+        return points_from_data(load_json(text, str(path)), str(path))
+    check_digits(text, str(path))
     return points_from_text(text, str(path))
 
 

@@ -29,6 +29,7 @@ from pathlib import Path
 from typing import Any, Optional
 
 from ..errors import FormatError, InputError
+from ..limits import check_cones, check_surface, estimate_surface_cones
 from ..surface import library
 from ..surface.formats import from_data, read_surface, to_data
 from ..surface.triangulation import DecoratedTriangulation
@@ -70,12 +71,69 @@ class CensusRow:
     seconds: float
 
 
+SPEC_KEYS = {"surfaces", "jobs", "polytopality_max_cones"}
+ENTRY_KEYS = {"file", "name", "genus", "punctures", "decoration", "seeds", "max_numerator", "max_denominator"}
+
+
 def read_spec(path: str | Path) -> dict[str, Any]:
+    """The spec of ``path``, checked: an :class:`InputError` names the key and the entry of
+    anything that is not as ``docs/census.md`` says."""
     spec = read_json(path)
     if not isinstance(spec, dict) or not isinstance(spec.get("surfaces"), list) or not spec["surfaces"]:
         raise FormatError(f"{path}: a census spec is a JSON object with a non-empty list \"surfaces\"")
+    unknown = sorted(set(spec) - SPEC_KEYS)
+    if unknown:
+        raise FormatError(f"{path}: unknown key {unknown[0]!r} (a spec has {', '.join(sorted(SPEC_KEYS))})")
+    for key, least in (("jobs", 1), ("polytopality_max_cones", 0)):
+        if key in spec:
+            _whole(spec[key], f"{path}: {key!r}", least)
+    for number, entry in enumerate(spec["surfaces"]):
+        _check_entry(entry, f"{path}: surfaces[{number}]")
     spec["_folder"] = str(Path(path).resolve().parent)
     return spec
+
+
+def _whole(value: Any, what: str, least: int) -> int:
+    if not isinstance(value, int) or isinstance(value, bool) or value < least:
+        raise FormatError(f"{what} must be a whole number at least {least}, not {value!r}")
+    return value
+
+
+def _check_entry(entry: Any, where: str) -> None:
+    if not isinstance(entry, dict):
+        raise FormatError(f"{where} must be an object")
+    unknown = sorted(set(entry) - ENTRY_KEYS)
+    if unknown:
+        raise FormatError(f"{where}: unknown key {unknown[0]!r} (an entry has {', '.join(sorted(ENTRY_KEYS))})")
+    if "name" in entry and not isinstance(entry["name"], str):
+        raise FormatError(f"{where}: \"name\" must be a string, not {entry['name']!r}")
+    if "file" in entry:
+        if not isinstance(entry["file"], str) or not entry["file"]:
+            raise FormatError(f"{where}: \"file\" must be a file name, not {entry['file']!r}")
+        return
+    if "genus" not in entry or "punctures" not in entry:
+        raise FormatError(f"{where} needs \"genus\" and \"punctures\" (or a \"file\")")
+    _whole(entry["genus"], f"{where}: \"genus\"", 0)
+    punctures = entry["punctures"]
+    if isinstance(punctures, list):
+        if not punctures:
+            raise FormatError(f"{where}: \"punctures\" is an empty list")
+        for n in punctures:
+            _whole(n, f"{where}: every entry of \"punctures\"", 1)
+    else:
+        _whole(punctures, f"{where}: \"punctures\"", 1)
+    decoration = entry.get("decoration", "standard")
+    if decoration not in ("standard", "random"):
+        raise FormatError(f"{where}: \"decoration\" must be \"standard\" or \"random\", not {decoration!r}")
+    if "seeds" in entry:
+        seeds = entry["seeds"]
+        if decoration != "random":
+            raise FormatError(f"{where}: \"seeds\" is for \"decoration\": \"random\"")
+        if not isinstance(seeds, list) or not seeds or not all(isinstance(x, int) and not isinstance(x, bool) for x in seeds):
+            raise FormatError(f"{where}: \"seeds\" must be a non-empty list of whole numbers, such as [1, 2, 3], not {seeds!r}")
+    for key in ("max_numerator", "max_denominator"):
+        if key in entry:
+            _whole(entry[key], f"{where}: {key!r}", 1)
 
 
 def surfaces_of(spec: dict[str, Any]) -> list[tuple[str, str, DecoratedTriangulation]]:
@@ -91,6 +149,7 @@ def surfaces_of(spec: dict[str, Any]) -> list[tuple[str, str, DecoratedTriangula
             if not path.is_absolute() and not path.exists():
                 path = folder / path
             surface = read_surface(path)
+            check_surface(surface, f"{where}: {path}")
             result.append((entry.get("name", Path(entry["file"]).stem), "file", surface))
             continue
         if "genus" not in entry or "punctures" not in entry:
@@ -103,6 +162,7 @@ def surfaces_of(spec: dict[str, Any]) -> list[tuple[str, str, DecoratedTriangula
         for n in punctures:
             if not isinstance(genus, int) or not isinstance(n, int):
                 raise InputError(f"{where}: genus and punctures must be integers")
+            check_cones(estimate_surface_cones(n), f"{where}: a surface with {n} punctures")
             if decoration == "standard":
                 name = entry.get("name", f"g{genus} n{n} standard")
                 result.append((name, "standard", library.standard_surface(genus, n)))
@@ -172,7 +232,7 @@ def _row_task(payload: tuple[str, str, dict[str, Any], int]) -> dict[str, Any]:
 
 def run_census(spec: dict[str, Any], jobs: Optional[int] = None, progress=None) -> list[CensusRow]:
     """Every row of the spec, computed on ``jobs`` processes (default: the spec's ``jobs``)."""
-    jobs = int(jobs or spec.get("jobs", 1))
+    jobs = int(spec.get("jobs", 1) if jobs is None else jobs)
     if jobs < 1:
         raise InputError(f"jobs must be at least 1, got {jobs}")
     limit = int(spec.get("polytopality_max_cones", 100))

@@ -76,16 +76,16 @@ def write_state(path: str | Path, state: State) -> None:
 def read_json(path: str | Path, missing: str | None = None) -> Any:
     """A JSON file's content; unreadable or malformed files are :class:`FormatError` (a missing
     one an :class:`InputError` with the message ``missing``, if given)."""
+    from ..limits import load_json
+
     try:
-        return json.loads(Path(path).read_text())
+        return load_json(Path(path).read_bytes(), str(path))
     except FileNotFoundError:
         if missing is None:
             raise FormatError(f"cannot read {path}: no such file") from None
         raise InputError(missing) from None
     except OSError as error:
         raise FormatError(f"cannot read {path}: {error.strerror}") from None
-    except json.JSONDecodeError as error:
-        raise FormatError(f"{path}: malformed JSON at line {error.lineno}: {error.msg}") from None
 
 
 def read_state(path: str | Path) -> State:

@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from ..errors import FormatError, InputError, LengthError, TriangulationError
+from ..limits import load_json
 from ..numbers import format_rational, parse_rational
 from .triangulation import DecoratedTriangulation, half_edge_label
 
@@ -86,10 +87,7 @@ def read_surface(path: str | Path, backend: Any = None) -> DecoratedTriangulatio
         raise FormatError(f"cannot read {path}: {error.strerror}") from None
     except UnicodeDecodeError as error:
         raise FormatError(f"{path}: not a text file (byte {error.start} is not UTF-8); a surface file is JSON") from None
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as error:
-        raise FormatError(f"{path}: malformed JSON at line {error.lineno}, column {error.colno}: {error.msg}") from None
+    data = load_json(text, str(path))
     try:
         return from_data(data, backend)
     except InputError as error:

@@ -1,0 +1,30 @@
+"""Types of command-line values that argparse checks (a bad value: exit status 2, named)."""
+
+from __future__ import annotations
+
+import argparse
+import math
+
+__all__ = ["positive_int", "positive_seconds"]
+
+
+def positive_int(text: str) -> int:
+    """A whole number at least 1 (``--jobs``, ``--max-digits``, ...)."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"{text!r} is not at least 1")
+    return value
+
+
+def positive_seconds(text: str) -> float:
+    """A finite number of seconds greater than 0 (``--checkpoint-interval``)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds") from None
+    if not math.isfinite(value) or value <= 0:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a finite number of seconds greater than 0")
+    return value
