@@ -35,13 +35,13 @@ def check_output_path(path: str | os.PathLike[str] | None, option: str = "-o") -
         return
     target = Path(path)
     if str(path) == "" or target.is_dir():
-        raise InputError(f"{option} {path}: is a folder, not a file")
+        raise InputError(f"cannot write {path} ({option}): it is a folder, not a file")
     folder = target.absolute().parent
     if not folder.is_dir():
         what = "is not a folder" if folder.exists() else "does not exist"
-        raise InputError(f"{option} {path}: cannot write there, the folder {folder} {what}")
+        raise InputError(f"cannot write {path} ({option}): the folder {folder} {what}")
     if not os.access(folder, os.W_OK | os.X_OK):
-        raise InputError(f"{option} {path}: cannot write there, the folder {folder} is not writable")
+        raise InputError(f"cannot write {path} ({option}): the folder {folder} is not writable")
 
 
 def check_output_options(args: argparse.Namespace) -> None:
