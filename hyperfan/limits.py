@@ -11,7 +11,7 @@ limit           default         what                                           o
 ==============  ==============  =============================================  ===============
 ``digits``      200,000         digits of one number in a file                 ``--max-digits``
 ``depth``       about 1,000     nesting of ``[`` and ``{`` in a JSON file      (Python's)
-``dimension``   10,000          ambient dimension of a fan, edges of a surface ``--max-dim``
+``dimension``   100             ambient dimension of a fan, punctures          ``--max-dim``
 ``cones``       2,000,000       estimated maximal cones of a computation       ``--max-cones``
 ==============  ==============  =============================================  ===============
 
@@ -56,7 +56,7 @@ class Limits:
     """The limits in force (see the module docstring)."""
 
     digits: int = 200_000
-    dimension: int = 10_000
+    dimension: int = 100
     cones: int = 2_000_000
 
 
@@ -143,10 +143,11 @@ def estimate_planar_cones(points: int) -> int:
 
 
 def check_surface(surface: Any, where: str) -> None:
-    """Refuse a surface whose fan would be too large: edges above ``LIMITS.dimension``, or
-    more estimated maximal cones than ``LIMITS.cones`` (:func:`estimate_surface_cones`)."""
-    check_dimension(surface.num_edges, where, "number of edges")
+    """Refuse a surface whose fan would be too large: of dimension (its punctures) above
+    ``LIMITS.dimension``, or with more estimated maximal cones than ``LIMITS.cones``
+    (:func:`estimate_surface_cones`)."""
     n = surface.num_punctures
+    check_dimension(n, where, "number of punctures (the dimension of its fan)")
     check_cones(estimate_surface_cones(n), f"{where}: a surface with {n} punctures")
 
 

@@ -76,7 +76,7 @@ def _add_limit_arguments(parser: argparse.ArgumentParser) -> None:
     limits.add_argument("--max-digits", type=positive_int, metavar="N", default=LIMITS.digits,
                         help=f"refuse numbers of more than N digits in a file (default {LIMITS.digits:,})")
     limits.add_argument("--max-dim", type=positive_int, metavar="N", default=LIMITS.dimension,
-                        help=f"refuse fans of ambient dimension, and surfaces of edges, above N (default {LIMITS.dimension:,})")
+                        help=f"refuse fans of ambient dimension, and surfaces of punctures, above N (default {LIMITS.dimension:,})")
     limits.add_argument("--max-cones", type=positive_int, metavar="N", default=LIMITS.cones,
                         help=f"refuse a computation estimated at more than N maximal cones (default {LIMITS.cones:,})")
 

@@ -134,7 +134,7 @@ def check(argv: list[str], files: dict, message: str, good, tmp_path, capsys, mo
     own = [line for line in err.splitlines() if line.strip() and not line.startswith(("usage:", " "))]
     assert len(own) <= 2, err  # a message (after argparse's usage), not a dump
     assert snapshot(folder) == before, "a file in the run's folder changed"
-    assert (LIMITS.digits, LIMITS.dimension, LIMITS.cones) == (200_000, 10_000, 2_000_000)  # reset after the run
+    assert (LIMITS.digits, LIMITS.dimension, LIMITS.cones) == (200_000, 100, 2_000_000)  # reset after the run
     return err
 
 
