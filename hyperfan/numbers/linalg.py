@@ -116,3 +116,23 @@ class IntegerMatrix:
             return []
         return [int(x) for x in (self._matrix * flint.fmpz_mat([[int(x)] for x in vector])).entries()]
 
+
+
+def independent_rows(rows: Sequence[Sequence[int]]) -> list[int]:
+    """Indices of a basis of the span of ``rows`` chosen greedily in order: each row is taken
+    iff it is independent of the rows before it (the pivot columns of the transpose's reduced
+    row echelon form)."""
+    if not rows:
+        return []
+    reduced, _den, r = flint.fmpz_mat([list(v) for v in rows]).transpose().rref()
+    entries = _to_ints(reduced)
+    return [next(j for j, x in enumerate(entries[i]) if x) for i in range(r)]
+
+
+def scaled_inverse(matrix: Sequence[Sequence[int]]) -> list[list[int]]:
+    """A positive integer multiple of the inverse of an invertible square integer matrix
+    (its numerator over the least common denominator)."""
+    numerator, denominator = flint.fmpz_mat([list(r) for r in matrix]).inv().numer_denom()
+    if denominator < 0:
+        numerator = -numerator
+    return _to_ints(numerator)

@@ -45,10 +45,11 @@ from ..cached import cached_property
 from ..errors import InternalError
 from ..gc_pause import paused_garbage_collector
 from ..numbers.linalg import project_orthogonally, rank
+from ..numbers.signs import facet_candidates, tight_masks
 from ..polyhedra import cdd_adapter
 from ..polyhedra.cone import Cone
+from ..polyhedra.double_description import pointed_cone_incidences
 from ..polyhedra.face_lattice import fan_faces
-from .double_description import pointed_cone_rays
 from .lower_hull import PerturbedHeights, lower_hull_triangulation
 from .points import PointConfiguration
 from .triangulation import Triangulation, sparse_to_dense
@@ -100,7 +101,8 @@ def quotient_cone(config: PointConfiguration, t: Triangulation, method: str = "p
     """The cone of a regular triangulation in quotient coordinates (see the module docstring);
     :class:`InternalError` if it is not full-dimensional (``t`` is not regular).
 
-    ``method`` is ``"python"`` (this package's integer double description, fast on small
+    ``method`` is ``"python"`` (this package's integer double description,
+    :func:`~hyperfan.polyhedra.double_description.pointed_cone_incidences`, fast on small
     cones) or ``"cdd"`` (pycddlib's GMP double description); the tests compare the two.
     """
     free = config.free_indices
@@ -127,34 +129,13 @@ def quotient_cone(config: PointConfiguration, t: Triangulation, method: str = "p
         rays, lineality = cdd_adapter.generators_of(rows, [], dim)
         if lineality or len(rays) < dim or rank(rays) < dim:
             raise InternalError("the cone of a triangulation found by the traversal is not full-dimensional")
-        row_masks = []
-        for row in rows:
-            mask = 0
-            for k, r in enumerate(rays):
-                if not sum(a * b for a, b in zip(row, r)):
-                    mask |= 1 << k
-            row_masks.append(mask)
+        row_masks = tight_masks(rows, rays)
     else:
-        rays, ray_masks = pointed_cone_rays(rows, dim)
-        row_masks = [0] * len(rows)
-        for k, mask in enumerate(ray_masks):
-            while mask:
-                low = mask & -mask
-                row_masks[low.bit_length() - 1] |= 1 << k
-                mask ^= low
-    full = (1 << len(rays)) - 1
-    by_mask: dict[int, int] = {}
-    for index, mask in enumerate(row_masks):
-        if mask != full:
-            by_mask.setdefault(mask, index)
-    kept: list[int] = []
-    for mask in sorted(by_mask, key=lambda m: -bin(m).count("1")):
-        if not any(mask & other == mask for other in kept):
-            kept.append(mask)
+        rays, row_masks = pointed_cone_incidences(rows, dim)
     facets = []
-    for mask in kept:
+    for index, mask in facet_candidates(row_masks, len(rays)):
         tight = frozenset(k for k in range(len(rays)) if mask >> k & 1)
-        facets.append((tight, rows[by_mask[mask]], walls[row_wall[by_mask[mask]]]))
+        facets.append((tight, rows[index], walls[row_wall[index]]))
     return QuotientCone(rays, facets)
 
 

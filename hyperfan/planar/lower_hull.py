@@ -8,7 +8,8 @@ heights.  That makes symbolic perturbation cheap and exact: at the heights
     h(t) = base + t * direction + t^2 e_0 + t^3 e_1 + ... + t^(n+1) e_(n-1),   t -> 0+,
 
 the sign of a form ``F`` is the sign of the first non-zero number in
-``(F . base, F . direction, F_0, F_1, ...)``.  A form is never identically zero there, so
+``(F . base, F . direction, F_0, F_1, ...)``
+(:func:`hyperfan.numbers.signs.sparse_perturbed_sign`).  A form is never identically zero there, so
 the lifted points are in general position: the lower hull is a triangulation, and for
 small ``t`` it is the regular triangulation of every ``h(t)``.  It refines the regular
 subdivision of ``base`` (and, if ``base`` lies on a wall and ``direction`` points off it,
@@ -41,6 +42,7 @@ from typing import Any, Sequence
 
 from ..errors import InputError, InternalError
 from ..numbers import to_fraction
+from ..numbers.signs import sparse_perturbed_sign
 from .points import PointConfiguration
 from .triangulation import SparseForm, Triangulation, lifting_form
 
@@ -72,18 +74,8 @@ class PerturbedHeights:
 
     def sign(self, form: SparseForm) -> int:
         """The sign of ``form`` (sorted by index, no zero coefficients) at these heights;
-        never 0."""
-        base = self.base
-        value = 0
-        for i, c in form:
-            value += c * base[i]
-        if not value and self.direction is not None:
-            direction = self.direction
-            for i, c in form:
-                value += c * direction[i]
-        if not value:
-            value = form[0][1]  # forms are sorted by index: the lowest e_i decides
-        return 1 if value > 0 else -1
+        never 0 (:func:`~hyperfan.numbers.signs.sparse_perturbed_sign`)."""
+        return sparse_perturbed_sign(form, self.base, self.direction)
 
 
 def _lower_chain(config: PointConfiguration, chain: Sequence[int], heights: PerturbedHeights) -> list[int]:
@@ -112,8 +104,7 @@ def lower_hull_triangulation(config: PointConfiguration, heights: PerturbedHeigh
     if len(heights.base) != n or (heights.direction is not None and len(heights.direction) != n):
         raise InputError(f"expected {n} heights, one per point")
     table = config.orientations
-    base = heights.base
-    sign = heights.sign
+    base, direction = heights.base, heights.direction
 
     def below(a: int, b: int, c: int, q: int) -> bool:
         # q strictly below the plane of the lifted triangle a b c (counter-clockwise)
@@ -122,7 +113,7 @@ def lower_hull_triangulation(config: PointConfiguration, heights: PerturbedHeigh
         if value:
             return value < 0
         form = tuple(e for e in sorted(((q, o_abc), (a, -o_qbc), (b, -o_aqc), (c, -o_abq))) if e[1])
-        return sign(form) < 0
+        return sparse_perturbed_sign(form, base, direction) < 0
 
     boundary: list[tuple[int, int]] = []
     for chain in config.hull_chains:

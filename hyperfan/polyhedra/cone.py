@@ -28,7 +28,8 @@ from typing import Any, Iterable, Sequence
 from ..cached import cached_property
 from ..errors import InputError
 from ..numbers import dot, primitive_integer_vector
-from ..numbers.linalg import canonical_basis, kernel, products, project_orthogonally, rank
+from ..numbers.linalg import canonical_basis, kernel, project_orthogonally, rank
+from ..numbers.signs import facet_candidates, tight_masks
 from .double_description import orthant_incidences, unit_vectors
 from .face_lattice import FaceLattice, bit_indices, build_face_lattice, cone_faces
 
@@ -183,27 +184,16 @@ class Cone:
     @cached_property
     def _facet_data(self) -> tuple[tuple[IntVector, int], ...]:
         # (inner normal, bit mask of the rays on the facet), sorted by normal.  Every candidate
-        # inequality is valid and every facet is among them, so the rays tight at a candidate
-        # form a face, and the facets are the inclusion-maximal proper ones: no rank is needed.
-        # (A candidate tight at every ray is an implicit equation.)
+        # inequality is valid and every facet is among them, so the facets are the maximal
+        # tight masks (:func:`~hyperfan.numbers.signs.facet_candidates`): no rank is needed.
         if self.dim == self.lineality_dim:
             return ()  # a linear subspace has no proper faces but itself
-        everything = (1 << len(self.rays)) - 1
-        normal_of: dict[int, IntVector] = {}
-        for a, tight in zip(self._candidates, self._candidate_masks or self._tight_masks()):
-            if tight != everything:
-                normal_of.setdefault(tight, a)
-        maximal: list[int] = []
-        for tight in sorted(normal_of, key=int.bit_count, reverse=True):
-            for m in maximal:
-                if tight & m == tight:
-                    break
-            else:
-                maximal.append(tight)
-        normals = [normal_of[m] for m in maximal]  # primitive, as every candidate is
+        masks = self._candidate_masks or tight_masks(self._candidates, self.rays)
+        found = facet_candidates(masks, len(self.rays))
+        normals = [self._candidates[i] for i, _ in found]  # primitive, as every candidate is
         if self.equations:
             normals = project_orthogonally(normals, self.equations)
-        return tuple(sorted(zip(normals, maximal)))
+        return tuple(sorted(zip(normals, (mask for _, mask in found))))
 
     def compact(self) -> None:
         """Free what was kept only to find the facets (the candidate inequalities and their
@@ -213,16 +203,6 @@ class Cone:
         self._candidates = self.facets
         self._candidate_masks = None
         self.__dict__.pop("facet_incidences", None)
-
-    def _tight_masks(self) -> list[int]:
-        masks = []
-        for values in products(self._candidates, self.rays):
-            tight = 0
-            for i, v in enumerate(values):
-                if not v:
-                    tight |= 1 << i
-            masks.append(tight)
-        return masks
 
     @cached_property
     def facets(self) -> tuple[IntVector, ...]:

@@ -26,6 +26,10 @@ declines and the Python version here answers, with unbounded integers.  So the r
 depends on which one ran; the tests compare them on random input.  It is about twenty times
 faster on the cones of the bipyramids, where this double description was a third of the
 traversal.  ``HYPERFAN_PURE_PYTHON=1`` in the environment turns the compiled path off.
+
+Other pointed full-dimensional cones ``{x : a . x >= 0}`` (the secondary cones of planar
+point sets, in quotient coordinates) go through the same kernel by a change of coordinates:
+:func:`pointed_cone_incidences`.
 """
 
 from __future__ import annotations
@@ -37,9 +41,13 @@ from operator import mul
 from types import ModuleType
 from typing import Optional, Sequence
 
+from ..errors import InternalError
+from ..numbers import primitive_integer_vector
+from ..numbers.linalg import independent_rows, products, scaled_inverse
+
 IntVector = tuple[int, ...]
 
-__all__ = ["extreme_rays_in_orthant", "orthant_incidences", "python_orthant_incidences", "orthant_double_description", "add_inequality", "unit_vectors", "COMPILED"]
+__all__ = ["extreme_rays_in_orthant", "orthant_incidences", "pointed_cone_incidences", "python_orthant_incidences", "orthant_double_description", "add_inequality", "unit_vectors", "COMPILED"]
 
 
 def _compiled_module() -> Optional[ModuleType]:
@@ -88,6 +96,39 @@ def orthant_incidences(forms: Sequence[IntVector], ambient_dim: int) -> tuple[tu
         if answer is not None:
             return answer
     return python_orthant_incidences(forms, ambient_dim)
+
+
+def pointed_cone_incidences(rows: Sequence[IntVector], dim: int) -> tuple[list[IntVector], list[int]]:
+    """The extreme rays (primitive integer vectors) of the pointed full-dimensional cone
+    ``{x in R^dim : row . x >= 0 for every row}`` and, for every row, the bit mask of the rays
+    (bit ``i`` for the ``i``-th) at which it vanishes.
+
+    The orthant's double description after a change of coordinates: with ``B`` the first
+    ``dim`` linearly independent rows, ``y = B x`` maps the cone onto ``{y >= 0 : (row B^-1) .
+    y >= 0 for the other rows}``, whose rays ``y`` give the rays ``x = B^-1 y`` (both scaled by
+    positive integers, so the signs and zero sets are the same).  :class:`InternalError` if
+    the rows do not have full rank (the cone is not pointed and full-dimensional).
+
+    >>> rays, masks = pointed_cone_incidences([(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, -1)], 3)
+    >>> sorted(rays)
+    [(0, 1, 0), (0, 1, 1), (1, 0, 0), (1, 0, 1)]
+    >>> [m.bit_count() for m in masks]  # rays on each row's hyperplane
+    [2, 2, 2, 2]
+    """
+    basis = independent_rows(rows)
+    if len(basis) < dim:
+        raise InternalError("double description: the inequalities do not define a pointed full-dimensional cone")
+    inverse = scaled_inverse([rows[j] for j in basis])  # a positive multiple of B^-1
+    chosen = set(basis)
+    others = [i for i in range(len(rows)) if i not in chosen]
+    columns = [tuple(column) for column in zip(*inverse)]
+    forms = [primitive_integer_vector(f) for f in products([rows[i] for i in others], columns)]
+    y_rays, masks = orthant_incidences(forms, dim)
+    rays = [primitive_integer_vector(x) for x in products(y_rays, inverse)]
+    row_masks = [0] * len(rows)
+    for position, row in enumerate((*basis, *others)):
+        row_masks[row] = masks[position]
+    return rays, row_masks
 
 
 def python_orthant_incidences(forms: Sequence[IntVector], ambient_dim: int) -> tuple[tuple[IntVector, ...], list[int]]:

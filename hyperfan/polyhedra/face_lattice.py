@@ -20,6 +20,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Iterable
 
+from ..numbers.signs import maximal_masks
+
 __all__ = ["FaceLattice", "bit_indices", "build_face_lattice", "cone_faces", "fan_faces", "fan_f_vector"]
 
 
@@ -175,16 +177,9 @@ def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool)
                         children.append(child)
                     rest ^= low
             else:
-                below: list[int] = []
                 need = dim - 1 - bottom_dim  # a facet of the face spans dim - 1: at least that many rays
                 meets = {m for m in (mask & f for f in facets) if m != mask and m.bit_count() >= need}
-                for c in sorted(meets, key=int.bit_count, reverse=True):
-                    for b in below:
-                        if c & b == c:
-                            break
-                    else:
-                        below.append(c)
-                for c in below:
+                for c in maximal_masks(meets):
                     child = tuple([ids[i] for i in bit_indices(c)])
                     if child not in following:
                         following[child] = (host, c)

@@ -75,6 +75,7 @@ from typing import Any, Callable, Iterable, Optional, Sequence
 
 from ..errors import InternalError
 from ..numbers import dot
+from ..numbers.signs import perturbed_sign
 from ..polyhedra.cone import Cone
 from ..surface.formats import from_data, to_data
 from ..numbers import get_backend
@@ -104,17 +105,10 @@ def root_of(surface: DecoratedTriangulation) -> tuple[TriangulationCone, IntVect
     return root, root.cone.relative_interior_point()
 
 
-def _lex_sign(values: Iterable[int]) -> int:
-    for x in values:
-        if x:
-            return 1 if x > 0 else -1
-    return 0
-
-
 def faces_root(normal: Sequence[int], q: Sequence[int]) -> bool:
     """Whether the facet with inner normal ``normal`` separates its cone from ``q(eps)``, i.e.
     ``normal . q(eps) < 0`` (so the facet may be the cone's parent facet)."""
-    return _lex_sign((dot(normal, q), *normal)) < 0
+    return perturbed_sign(normal, q) < 0
 
 
 def parent_facet(cone: Cone, q: Sequence[int]) -> Optional[int]:

@@ -30,6 +30,7 @@ from typing import Any, Sequence, Union
 
 from ..errors import InputError, InternalError
 from ..numbers import dot, primitive_integer_vector
+from ..numbers.signs import perturbed_sign, sign
 from .triangulation import DecoratedTriangulation
 
 __all__ = [
@@ -91,24 +92,15 @@ class PerturbedWeight:
 
     ``p`` must be positive (then ``w(t)`` is a positive weight for small ``t``); ``d`` may be
     omitted.  The sign of a form is that of the first non-zero entry of
-    ``(form . p, form . d, form_1, ..., form_n)``.
+    ``(form . p, form . d, form_1, ..., form_n)``
+    (:func:`hyperfan.numbers.signs.perturbed_sign`).
     """
 
     base: tuple[Any, ...]
     direction: tuple[Any, ...] | None = None
 
     def sign(self, form: Form) -> int:
-        value = dot(form, self.base)
-        if value:
-            return 1 if value > 0 else -1
-        if self.direction is not None:
-            value = dot(form, self.direction)
-            if value:
-                return 1 if value > 0 else -1
-        for x in form:
-            if x:
-                return 1 if x > 0 else -1
-        return 0
+        return perturbed_sign(form, self.base, self.direction)
 
 
 Weight = Union[Sequence[Any], PerturbedWeight]
@@ -117,9 +109,8 @@ Weight = Union[Sequence[Any], PerturbedWeight]
 def sign_at(form: Form, weight: Weight) -> int:
     """Sign (-1, 0, 1) of the form at the weight (exact)."""
     if isinstance(weight, PerturbedWeight):
-        return weight.sign(form)
-    value = dot(form, weight)
-    return 1 if value > 0 else -1 if value < 0 else 0  # not (value > 0) - (value < 0): sympy's booleans
+        return perturbed_sign(form, weight.base, weight.direction)
+    return sign(dot(form, weight))
 
 
 def _exact_weight(t: DecoratedTriangulation, weight: Weight) -> Weight:
