@@ -96,16 +96,10 @@ def fan_shares(surface: Any) -> dict[str, float]:
 
 def _timed(workload: Workload, backend: str) -> float:
     state = workload.prepare(get_backend(backend))
-    gc.collect()
-    enabled = gc.isenabled()
-    gc.disable()
-    try:
-        started = time.perf_counter()
-        workload.run(state)
-        return time.perf_counter() - started
-    finally:
-        if enabled:
-            gc.enable()
+    gc.collect()  # (the collector stays as the caller has it: ``hyperfan bench`` pauses it)
+    started = time.perf_counter()
+    workload.run(state)
+    return time.perf_counter() - started
 
 
 def run_workload(workload: Workload, backends: Sequence[str], repeats: int) -> dict[str, Any]:

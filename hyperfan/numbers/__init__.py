@@ -19,18 +19,20 @@ Traceback (most recent call last):
 ...
 hyperfan.errors.NumberError: number: 1.2 is a float, which is not exact; write it as a fraction string such as "6/5"
 
-Exact numbers get long: rays of generic surfaces have thousands of bits, and the exact LPs of
-polytopality reach tens of thousands of digits.  Python refuses by default to convert
-integers of more than 4300 digits to or from decimal strings (a guard for parsers of
-untrusted input), which would make printing, JSON files and pycddlib (it hands its GMP
-numbers over as strings) fail on them; importing hyperfan lifts that limit
-(``sys.set_int_max_str_digits(0)``).
+Exact numbers get long (rays of thousands of bits, LPs of tens of thousands of digits).
+Python's guard on decimal conversions of integers of more than 4300 digits stays as the host
+process has it; hyperfan reads and writes long integers through FLINT instead
+(:mod:`.text`: :func:`format_integer`, :func:`parse_integer`, and JSON on them):
+
+>>> huge = 7 ** 6000                       # 5071 digits, beyond Python's default limit
+>>> parse_rational(format_rational(parse_rational(format_integer(huge) + "/3"))) * 3 == huge
+True
 """
 
 from __future__ import annotations
 
 import math
-import sys
+import re
 from fractions import Fraction
 from numbers import Rational
 from operator import mul
@@ -39,9 +41,7 @@ from typing import Any, Callable, Iterable, Sequence
 import flint
 
 from ..errors import NumberError
-
-if hasattr(sys, "set_int_max_str_digits"):  # Python >= 3.11 (and 3.10.7+): see the docstring
-    sys.set_int_max_str_digits(0)
+from .text import format_integer, parse_integer
 
 __all__ = [
     "Backend",
@@ -52,6 +52,8 @@ __all__ = [
     "parse_rational",
     "to_fraction",
     "format_rational",
+    "format_integer",
+    "parse_integer",
     "primitive_integer_vector",
 ]
 
@@ -169,7 +171,7 @@ def _parse_fraction(value: Any, what: str) -> Fraction:
                 # 'e' (exponent), 'inf', 'nan' and '_' are accepted by Fraction but are not
                 # what anybody means by an exact length.
                 raise ValueError
-            return Fraction(text)
+            return Fraction(text) if len(text) <= _SHORT_TEXT else _long_fraction(text)
         except (ValueError, ZeroDivisionError):
             raise NumberError(
                 f'{what}: cannot read {value!r} as an exact rational (write e.g. "7/5" or "1.25")'
@@ -178,6 +180,23 @@ def _parse_fraction(value: Any, what: str) -> Fraction:
         return to_fraction(value)
     except TypeError:
         raise NumberError(f"{what}: {value!r} of type {type(value).__name__} is not a rational number") from None
+
+
+_SHORT_TEXT = 4000  # decimal strings this short are within Python's conversion limit
+_LONG_RATIONAL = re.compile(r"([+-]?)([0-9]*)(?:\.([0-9]*))?(?:/([0-9]+))?\Z")
+
+
+def _long_fraction(text: str) -> Fraction:
+    """``Fraction(text)`` for the forms hyperfan reads (``"-p/q"``, ``"p"``, ``"1.25"``), with
+    the long integers read by :func:`parse_integer` (no digit limit)."""
+    match = _LONG_RATIONAL.match(text)
+    if match is None or not (match.group(2) or match.group(3)) or (match.group(3) is not None and match.group(4)):
+        raise ValueError(text)
+    sign, whole, decimals, denominator = match.groups()
+    decimals = decimals or ""
+    numerator = parse_integer(whole + decimals or "0")
+    scale = 10 ** len(decimals) * (parse_integer(denominator) if denominator else 1)
+    return Fraction(-numerator if sign == "-" else numerator, scale)
 
 
 def parse_rational(value: Any, backend: str | Backend | None = None, what: str = "number") -> Any:
@@ -235,7 +254,8 @@ def to_fraction(value: Any) -> Fraction:
 def format_rational(value: Any) -> str:
     """The canonical text of an exact rational: ``"7/5"``, ``"-2"``."""
     frac = to_fraction(value)
-    return str(frac.numerator) if frac.denominator == 1 else f"{frac.numerator}/{frac.denominator}"
+    numerator = format_integer(frac.numerator)
+    return numerator if frac.denominator == 1 else f"{numerator}/{format_integer(frac.denominator)}"
 
 
 def _numerator_denominator(x: Any) -> tuple[int, int]:

@@ -43,7 +43,6 @@ from typing import Any, Callable
 
 from ..cached import cached_property
 from ..errors import InternalError
-from ..gc_pause import paused_garbage_collector
 from ..numbers.linalg import project_orthogonally, rank
 from ..numbers.signs import facet_candidates, tight_masks
 from ..polyhedra import cdd_adapter
@@ -187,8 +186,7 @@ class PlanarFan:
         """Every cone of the fan other than the lineality space, as a set of ray indices,
         with its dimension modulo the lineality space (each face once: :func:`fan_faces`)."""
         dim = self.ambient_dim - 3
-        with paused_garbage_collector():
-            return fan_faces(((c.ray_indices, dim, [f.rays for f in c.facets]) for c in self.maximal_cones), 0, lowest=1)[0]
+        return fan_faces(((c.ray_indices, dim, [f.rays for f in c.facets]) for c in self.maximal_cones), 0, lowest=1)[0]
 
     @cached_property
     def f_vector(self) -> tuple[int, ...]:
@@ -220,8 +218,7 @@ def first_triangulation(config: PointConfiguration) -> Triangulation:
 def secondary_fan(config: PointConfiguration, progress: ProgressCallback | None = None, method: str = "python") -> PlanarFan:
     """The complete secondary fan of ``config`` (see the module docstring); ``method`` is
     the double description used for each cone (:func:`quotient_cone`)."""
-    with paused_garbage_collector():
-        return _secondary_fan(config, progress, method)
+    return _secondary_fan(config, progress, method)
 
 
 def _secondary_fan(config: PointConfiguration, progress: ProgressCallback | None, method: str) -> PlanarFan:

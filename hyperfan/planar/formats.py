@@ -29,8 +29,9 @@ from typing import Any, Iterable, Sequence
 
 from .. import __version__
 from ..errors import FormatError, NumberError, PointConfigurationError
-from ..numbers import format_rational, primitive_integer_vector
+from ..numbers import format_integer, format_rational, parse_integer, parse_rational, primitive_integer_vector
 from ..numbers.linalg import kernel, project_orthogonally
+from ..numbers.text import json_dumps, json_loads
 from .fan import PlanarFan
 from .points import PointConfiguration
 
@@ -97,7 +98,7 @@ def read_points(path: str | Path) -> PointConfiguration:
         raise FormatError(f"cannot read {path}: {error.strerror}") from None
     if text.lstrip().startswith("{"):
         try:
-            data = json.loads(text)
+            data = json_loads(text)
         except json.JSONDecodeError as error:
             raise FormatError(f"{path}: malformed JSON at line {error.lineno}: {error.msg}") from None
         return points_from_data(data, str(path))
@@ -150,8 +151,8 @@ def fan_to_polymake(fan: PlanarFan) -> dict[str, Any]:
         "_ns": POLYMAKE_NAMESPACE,
         "_type": "fan::PolyhedralFan<Rational>",
         "FAN_AMBIENT_DIM": fan.ambient_dim,
-        "RAYS": [[str(x) for x in r] for r in fan.rays] if fan.rays else [{"cols": fan.ambient_dim}],
-        "LINEALITY_SPACE": [[str(x) for x in v] for v in fan.lineality],
+        "RAYS": [[format_integer(x) for x in r] for r in fan.rays] if fan.rays else [{"cols": fan.ambient_dim}],
+        "LINEALITY_SPACE": [[format_integer(x) for x in v] for v in fan.lineality],
         "LINEALITY_DIM": len(fan.lineality),
         "MAXIMAL_CONES": [list(c.ray_indices) for c in fan.maximal_cones] + [{"cols": len(fan.rays)}],
         "N_RAYS": len(fan.rays),
@@ -170,7 +171,7 @@ def fan_to_gfan(fan: PlanarFan) -> str:
     simplicial = all(len(face) == dim for face, dim in fan.faces.items())
 
     def rows(vectors: Iterable[Sequence[int]]) -> list[str]:
-        return [" ".join(map(str, v)) for v in vectors]
+        return [" ".join(map(format_integer, v)) for v in vectors]
 
     def cone_lines(groups: dict[int, list[tuple[int, ...]]]) -> list[str]:
         lines = []
@@ -212,7 +213,7 @@ def write_fan(fan: PlanarFan, path: str | Path, format: str = "hyperfan", comman
             handle.write(fan_to_gfan(fan))
         else:
             data = fan_to_data(fan, command) if format == "hyperfan" else fan_to_polymake(fan)
-            json.dump(data, handle, separators=(",", ":"))
+            handle.write(json_dumps(data, separators=(",", ":")))
             handle.write("\n")
     tmp.replace(path)
 
@@ -237,8 +238,8 @@ def read_gfan_fan(text: str) -> tuple[list[tuple[int, ...]], list[tuple[int, ...
     sections = _sections(text)
     if "RAYS" not in sections or "MAXIMAL_CONES" not in sections:
         raise FormatError("not a gfan fan: RAYS or MAXIMAL_CONES missing")
-    rays = [tuple(int(x) for x in line.split()) for line in sections["RAYS"]]
-    lineality = [tuple(int(x) for x in line.split()) for line in sections.get("LINEALITY_SPACE", [])]
+    rays = [tuple(map(parse_integer, line.split())) for line in sections["RAYS"]]
+    lineality = [tuple(map(parse_integer, line.split())) for line in sections.get("LINEALITY_SPACE", [])]
     cones = [tuple(int(x) for x in line.strip("{}").split()) for line in sections["MAXIMAL_CONES"]]
     return rays, lineality, cones
 
@@ -257,10 +258,10 @@ def read_polymake_fan(data: dict[str, Any]) -> tuple[list[tuple[Fraction, ...]],
                 dense = [Fraction(0)] * dim
                 for key, value in row.items():
                     if key != "cols":
-                        dense[int(key)] = Fraction(value)
+                        dense[int(key)] = parse_rational(value, "fraction")
                 result.append(tuple(dense))
             else:
-                result.append(tuple(Fraction(x) for x in row))
+                result.append(tuple(parse_rational(x, "fraction") for x in row))
         return result
 
     cones = [tuple(c) for c in data["MAXIMAL_CONES"] if not isinstance(c, dict)]

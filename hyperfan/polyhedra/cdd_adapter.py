@@ -5,11 +5,19 @@ Everything crosses this border as tuples of Python integers: inequalities ``a`` 
 (hyperfan's cones are homogeneous, so cdd's constant column is always 0).  pycddlib answers
 in :class:`fractions.Fraction`; they are turned into primitive integer vectors here and
 nowhere else.
+
+pycddlib hands numbers beyond 64 bits to and from GMP as decimal strings, through Python's
+own conversions, which refuse integers of more than 4300 digits unless the host process has
+lifted ``sys.set_int_max_str_digits``.  hyperfan does not lift it; a call that meets such a
+number is repeated with the limit lifted for the duration of that call only (:func:`_cdd`),
+and the host's setting is restored afterwards.
 """
 
 from __future__ import annotations
 
-from typing import Optional, Sequence
+import functools
+import sys
+from typing import Any, Callable, Optional, Sequence, TypeVar
 
 import cdd
 import cdd.gmp
@@ -18,6 +26,28 @@ from ..errors import InternalError
 from ..numbers import get_backend, primitive_integer_vector, to_fraction
 
 IntVector = tuple[int, ...]
+Function = TypeVar("Function", bound=Callable[..., Any])
+
+
+def _cdd(function: Function) -> Function:
+    """Run ``function``; if pycddlib meets an integer beyond Python's digit limit, run it again
+    with the limit lifted for that call (see the module docstring)."""
+
+    @functools.wraps(function)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        try:
+            return function(*args, **kwargs)
+        except ValueError as error:
+            limit = sys.get_int_max_str_digits()
+            if not limit or "integer string conversion" not in str(error):
+                raise
+        sys.set_int_max_str_digits(0)
+        try:
+            return function(*args, **kwargs)
+        finally:
+            sys.set_int_max_str_digits(limit)
+
+    return wrapper  # type: ignore[return-value]
 
 
 def _rows(vectors: Sequence[Sequence[int]]) -> list[list[int]]:
@@ -41,6 +71,7 @@ def _split(matrix: "cdd.gmp.Matrix") -> tuple[list[IntVector], list[IntVector], 
     return plain, linear, affine
 
 
+@_cdd
 def generators_of(
     inequalities: Sequence[IntVector], equations: Sequence[IntVector], ambient_dim: int
 ) -> tuple[list[IntVector], list[IntVector]]:
@@ -62,6 +93,7 @@ def generators_of(
     return [r for r in rays if any(r)], [v for v in lineality if any(v)]
 
 
+@_cdd
 def inequalities_of(
     rays: Sequence[IntVector], lineality: Sequence[IntVector], ambient_dim: int
 ) -> tuple[list[IntVector], list[IntVector]]:
@@ -79,6 +111,7 @@ def inequalities_of(
     return [f for f in facets if any(f)], [e for e in equations if any(e)]
 
 
+@_cdd
 def polyhedron_inequalities(
     vertices: Sequence[Sequence[object]], rays: Sequence[IntVector], ambient_dim: int
 ) -> tuple[list[IntVector], list[IntVector]]:
@@ -104,6 +137,7 @@ def polyhedron_inequalities(
     return facets, equations
 
 
+@_cdd
 def linear_program(
     constraints: Sequence[Sequence[int]], objective: Sequence[int], maximize: bool = True, criss_cross: bool = True
 ) -> tuple[str, Optional[object], Optional[list[object]]]:

@@ -37,7 +37,8 @@ from pathlib import Path
 from typing import Any, Optional, Union
 
 from ..errors import FormatError, InputError
-from ..numbers import format_rational, parse_rational
+from ..numbers import format_integer, format_rational, parse_rational
+from ..numbers.text import json_dumps, json_loads
 from .cone import Cone
 from .fan import Fan
 
@@ -73,7 +74,7 @@ def parse_fan(text: str, name: str = "<string>") -> FanFile:
     try:
         if stripped.startswith("{"):
             try:
-                data = json.loads(text)
+                data = json_loads(text)
             except json.JSONDecodeError as error:
                 raise FormatError(f"{name}: malformed JSON at line {error.lineno}: {error.msg}") from None
             if not isinstance(data, dict):
@@ -159,7 +160,7 @@ def fan_to_data(fan: Fan, support: Support = None) -> dict[str, Any]:
 
 
 def to_hyperfan_text(fan: Fan, support: Support = None) -> str:
-    return json.dumps(fan_to_data(fan, support), separators=(",", ":")) + "\n"
+    return json_dumps(fan_to_data(fan, support), separators=(",", ":")) + "\n"
 
 
 # -- polymake -------------------------------------------------------------------------------
@@ -236,7 +237,7 @@ def to_polymake_text(fan: Fan) -> str:
         "MAXIMAL_CONES": [sorted(c) for c in fan.cone_rays] + [{"cols": len(fan.rays)}],
         "LINEALITY_SPACE": [[format_rational(x) for x in v] for v in fan.lineality] or [{"cols": n}],
     }
-    return json.dumps(data, separators=(",", ":")) + "\n"
+    return json_dumps(data, separators=(",", ":")) + "\n"
 
 
 # -- gfan -----------------------------------------------------------------------------------
@@ -291,7 +292,7 @@ def to_gfan_text(fan: Fan) -> str:
     lattice = fan.face_lattice
 
     def vec(v: tuple[int, ...]) -> str:
-        return " ".join(str(x) for x in v)
+        return " ".join(map(format_integer, v))
 
     orth = _orthogonal_basis(fan)
     out = ["_application fan", "_version 2.2", "_type PolyhedralFan", ""]

@@ -44,7 +44,7 @@ from dataclasses import dataclass
 from typing import Any, Optional
 
 from ..errors import CertificateError, InternalError
-from ..numbers import dot, format_rational, get_backend, parse_rational, primitive_integer_vector, to_fraction
+from ..numbers import dot, format_integer, format_rational, get_backend, parse_rational, primitive_integer_vector, to_fraction
 from ..numbers.linalg import canonical_basis, kernel, products, project_orthogonally, rank, solve
 from . import cdd_adapter
 from .cone import Cone
@@ -265,7 +265,7 @@ def _polyhedron_data(fan: Fan, support: Cone, heights: tuple[tuple[Any, ...], ..
     inequalities = []
     for r, ray in enumerate(fan.rays):
         bound = min(dot(ray, heights[k]) for k, rays in enumerate(fan.cone_rays) if r in rays)
-        inequalities.append([format_rational(-bound), *(str(x) for x in ray)])
+        inequalities.append([format_rational(-bound), *map(format_integer, ray)])
     return {
         "vertices": [[format_rational(x) for x in v] for v in heights],
         "recession_rays": [list(a) for a in support.facets],

@@ -30,6 +30,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import FormatError, InputError
+from ..numbers.text import json_dumps, json_loads
 
 CHECKPOINT_FORMAT = "hyperfan-checkpoint/1"
 
@@ -95,14 +96,14 @@ def atomic_write_text(path: str | Path, text: str) -> None:
 
 
 def write_state(path: str | Path, state: State) -> None:
-    atomic_write_text(path, json.dumps(state.to_json(), separators=(",", ":")) + "\n")
+    atomic_write_text(path, json_dumps(state.to_json(), separators=(",", ":")) + "\n")
 
 
 def read_json(path: str | Path, missing: str | None = None) -> Any:
     """A JSON file's content; unreadable or malformed files are :class:`FormatError` (a missing
     one an :class:`InputError` with the message ``missing``, if given)."""
     try:
-        return json.loads(Path(path).read_text())
+        return json_loads(Path(path).read_text())
     except FileNotFoundError:
         if missing is None:
             raise FormatError(f"cannot read {path}: no such file") from None

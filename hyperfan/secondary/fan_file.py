@@ -28,6 +28,7 @@ from typing import Any
 
 from .. import __version__
 from ..errors import FormatError
+from ..numbers.text import json_dumps, json_loads
 from ..surface.formats import from_data, to_data
 from .traversal import SurfaceFan, format_cycle
 
@@ -78,7 +79,7 @@ def write_fan(fan: SurfaceFan, path: str | Path, command: str | None = None) -> 
     tmp = path.with_name(path.name + ".tmp")
     try:
         with tmp.open("w") as handle:
-            json.dump(fan_to_data(fan, command), handle, separators=(",", ":"))
+            handle.write(json_dumps(fan_to_data(fan, command), separators=(",", ":")))
             handle.write("\n")
         tmp.replace(path)
     except OSError as error:
@@ -88,7 +89,7 @@ def write_fan(fan: SurfaceFan, path: str | Path, command: str | None = None) -> 
 def read_fan_data(path: str | Path) -> dict[str, Any]:
     """The parsed fan file, with its format checked."""
     try:
-        data = json.loads(Path(path).read_text())
+        data = json_loads(Path(path).read_text())
     except OSError as error:
         raise FormatError(f"cannot read {path}: {error.strerror}") from None
     except json.JSONDecodeError as error:

@@ -40,6 +40,7 @@ from typing import IO, TYPE_CHECKING, Any, Iterator
 
 from .. import __version__
 from ..errors import FormatError
+from ..numbers.text import json_dumps, json_loads
 from ..surface.formats import from_data, to_data
 from ..surface.triangulation import DecoratedTriangulation
 from ..polyhedra.face_lattice import fan_f_vector
@@ -75,7 +76,7 @@ def header(surface: DecoratedTriangulation, root_point: tuple[int, ...]) -> dict
 
 
 def dump_line(data: dict[str, Any]) -> str:
-    return json.dumps(data, separators=(",", ":")) + "\n"
+    return json_dumps(data, separators=(",", ":")) + "\n"
 
 
 def _open(path: str | Path) -> IO[str]:
@@ -94,7 +95,7 @@ def read_stream(path: str | Path, require_end: bool = True) -> tuple[dict[str, A
     handle = _open(path)
     first = handle.readline()
     try:
-        head = json.loads(first)
+        head = json_loads(first)
     except json.JSONDecodeError:
         handle.close()
         raise FormatError(f"{path}: line 1 is not JSON; expected a {STREAM_FORMAT} header") from None
@@ -112,7 +113,7 @@ def read_stream(path: str | Path, require_end: bool = True) -> tuple[dict[str, A
                         raise FormatError(f"{path}: line {number} is cut off (the run was interrupted)")
                     return
                 try:
-                    data = json.loads(line)
+                    data = json_loads(line)
                 except json.JSONDecodeError as error:
                     raise FormatError(f"{path}: line {number}: malformed JSON: {error.msg}") from None
                 if data.get("end"):
@@ -138,7 +139,7 @@ def is_stream_file(path: str | Path) -> bool:
     if STREAM_FORMAT not in first:
         return False
     try:
-        head = json.loads(first)
+        head = json_loads(first)
     except json.JSONDecodeError:
         return False
     return isinstance(head, dict) and head.get("format") == STREAM_FORMAT

@@ -60,7 +60,6 @@ interior facet in exactly two cones).
 
 from __future__ import annotations
 
-import json
 import time
 from collections import deque
 from dataclasses import dataclass, field
@@ -69,6 +68,7 @@ from typing import Any, Callable, Iterable, Optional, Sequence
 
 from .. import __version__
 from ..errors import InternalError
+from ..numbers.text import json_dumps
 from ..surface.delaunay import edge_forms, flip_to_delaunay
 from ..surface.formats import from_data, to_data
 from ..surface.triangulation import DecoratedTriangulation
@@ -580,7 +580,7 @@ def write_orbits(result: SymmetricFan, path: str | Path, command: str | None = N
     ``maximal_cones`` and ``f_vector`` of the full fan, and ``representatives``: one cone per
     orbit in the layout of a streamed fan file's cone lines plus its ``orbit_size``.
     :func:`expand_orbits` rebuilds the full fan."""
-    atomic_write_text(path, json.dumps(orbits_to_data(result, command), separators=(",", ":")) + "\n")
+    atomic_write_text(path, json_dumps(orbits_to_data(result, command), separators=(",", ":")) + "\n")
 
 
 def expand_orbits(data: dict[str, Any]) -> SurfaceFan:

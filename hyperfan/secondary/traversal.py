@@ -30,7 +30,6 @@ from typing import Callable, NamedTuple, Optional
 
 from ..cached import cached_property
 from ..errors import InternalError
-from ..gc_pause import paused_garbage_collector
 from ..polyhedra.cone import Cone
 from ..polyhedra.face_lattice import bit_indices, fan_f_vector, fan_faces
 from ..surface.delaunay import PerturbedWeight, flip_to_delaunay
@@ -123,8 +122,7 @@ class SurfaceFan:
     def faces(self) -> dict[frozenset[int], int]:
         """Every non-zero cone of the fan, as a set of ray indices, with its dimension (each
         face once, top down from the maximal cones' facets: :func:`fan_faces`)."""
-        with paused_garbage_collector():
-            return fan_faces(self._cones_for_faces(), 0, lowest=1)[0]
+        return fan_faces(self._cones_for_faces(), 0, lowest=1)[0]
 
     @cached_property
     def f_vector(self) -> tuple[int, ...]:
@@ -135,8 +133,7 @@ class SurfaceFan:
             for dim in self.faces.values():
                 counts[dim - 1] += 1
             return tuple(counts)
-        with paused_garbage_collector():
-            by_dim = fan_f_vector(self._cones_for_faces(), 0, 1)
+        by_dim = fan_f_vector(self._cones_for_faces(), 0, 1)
         return tuple(by_dim.get(d, 0) for d in range(1, self.ambient_dim + 1))
 
     def _cones_for_faces(self):
@@ -214,8 +211,7 @@ def secondary_fan(
     interior facet anyway and checks that it arrives where the fan structure says (slower;
     a self-test).  ``progress(done, known)`` is called after each maximal cone.
     """
-    with paused_garbage_collector():
-        return _secondary_fan(surface, progress, cross_every_facet)
+    return _secondary_fan(surface, progress, cross_every_facet)
 
 
 def _secondary_fan(surface: DecoratedTriangulation, progress: ProgressCallback | None, cross_every_facet: bool) -> SurfaceFan:

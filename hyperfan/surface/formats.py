@@ -27,6 +27,7 @@ from typing import Any, Mapping
 
 from ..errors import FormatError, InputError, LengthError, TriangulationError
 from ..numbers import format_rational, parse_rational
+from ..numbers.text import json_dumps, json_loads
 from .triangulation import DecoratedTriangulation, half_edge_label
 
 __all__ = ["FORMATS", "detect_format", "from_data", "to_data", "read_surface", "write_surface", "dumps"]
@@ -72,9 +73,9 @@ def dumps(t: DecoratedTriangulation, fmt: str = "hyperfan") -> str:
     """The file text of ``t`` in format ``fmt`` (one JSON object; half-edges one per line)."""
     data = to_data(t, fmt)
     if fmt == "halfedges":
-        rows = ",\n  ".join(json.dumps(r) for r in data["half_edges"])
+        rows = ",\n  ".join(json_dumps(r) for r in data["half_edges"])
         return '{"half_edges": [\n  ' + rows + "\n]}\n"
-    return json.dumps(data) + "\n"
+    return json_dumps(data) + "\n"
 
 
 def read_surface(path: str | Path, backend: Any = None) -> DecoratedTriangulation:
@@ -87,7 +88,7 @@ def read_surface(path: str | Path, backend: Any = None) -> DecoratedTriangulatio
     except UnicodeDecodeError as error:
         raise FormatError(f"{path}: not a text file (byte {error.start} is not UTF-8); a surface file is JSON") from None
     try:
-        data = json.loads(text)
+        data = json_loads(text)
     except json.JSONDecodeError as error:
         raise FormatError(f"{path}: malformed JSON at line {error.lineno}, column {error.colno}: {error.msg}") from None
     try:

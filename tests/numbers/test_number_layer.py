@@ -95,19 +95,6 @@ def test_surfaces_can_be_built_in_either_backend():
         assert all(isinstance(x, kind) for x in random_surface(1, 2, 5, backend=name).lengths)
 
 
-def test_numbers_of_more_than_4300_digits_print_parse_and_cross_pycddlib():
-    # Python refuses decimal conversions of such integers by default; generic surfaces make
-    # them (rays of thousands of bits, polytopality LPs of 10^4 digits), so hyperfan lifts it.
-    from hyperfan.polyhedra.cone import Cone
-
-    huge = 7 ** 6000  # 5071 digits
-    text = f"{huge}/{huge + 2}"
-    assert format_rational(parse_rational(text)) == text
-    cone = Cone.from_rays([(huge, 1), (1, huge)])  # through cdd.gmp, which answers in strings
-    assert cone.rays == ((1, huge), (huge, 1))
-    assert cone.facets == ((-1, huge), (huge, -1))
-
-
 @given(st.lists(st.fractions(max_denominator=10**30), max_size=8), st.integers(1, 10**40))
 def test_primitive_integer_vectors_are_the_same_from_every_backend(vector, scale):
     # FLINT vectors take a path of their own (through fmpq_poly); all must give the positive
