@@ -3,8 +3,9 @@
 How it times (``run_report``): every workload is first run once untimed per backend (imports,
 caches, and the exact answers, which must agree across backends), then ``repeats`` times
 per backend, the backends interleaved in a rotating order so that a burst of other work on
-the (shared) machine hits all of them alike, with the garbage collector off during each
-timed run (as :mod:`timeit` does).  The best time per backend is kept and divided by
+the (shared) machine hits all of them alike, after a full garbage collection (``hyperfan
+bench`` runs with the collector paused, as :mod:`timeit` does; the library leaves it as its
+caller has it).  The best time per backend is kept and divided by
 flint's: only ratios *within one run* are meaningful on a shared machine.
 
 Shares of a fan's time come from one extra run with flint under a small profiler

@@ -132,12 +132,21 @@ def fan_f_vector(cones: Iterable[tuple[Iterable[int], int, Iterable[Iterable[int
 
 
 def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool) -> dict[int, int]:
-    # A face is named by the sorted tuple of its global ray indices and worked on as a mask
-    # over the rays of one cone containing it, its host, whose rays are kept sorted so that the
-    # name of a sub-face is read off its mask.  (Bit masks over all rays as names are quicker on
-    # small fans but take kilobytes each on a fan with 10^4 rays.)  ``visit(face, dim,
-    # children)`` is called on every face (if given); the number of faces of each dimension is
-    # returned.
+    """The top-down walk of :func:`fan_faces` and :func:`fan_f_vector`: ``visit(face, dim,
+    children)`` is called on every face (if given); the number of faces of each dimension is
+    returned.
+
+    A face is named by the sorted tuple of its global ray indices and worked on as a mask
+    over the rays of one cone containing it, its host, whose rays are kept sorted so that the
+    name of a sub-face is read off its mask.  (Bit masks over all rays as names are quicker on
+    small fans but take kilobytes each on a fan with 10^4 rays.)
+
+    Why one long function: this loop runs once per face, 10^7 times on the largest fans (the
+    f-vector of ``hyperfan fan``), and its two cases (a simplicial face drops one ray at a
+    time; any other face takes the maximal intersections with its host's facets) are inlined
+    there, so that no Python call is made per face beyond :func:`maximal_masks` on the
+    non-simplicial ones.
+    """
     hosts: list[tuple[tuple[int, ...], list[int]]] = []  # per host: its sorted global rays, its facets as local masks
     pending: dict[int, dict[tuple[int, ...], tuple[int, int]]] = {}  # dim -> face -> (host, local mask)
     for rays, dim, facets in cones:

@@ -140,35 +140,8 @@ def _to_hyperfan(t: DecoratedTriangulation) -> dict[str, Any]:
 def _from_halfedges(data: Mapping, backend: Any) -> DecoratedTriangulation:
     records = _require(data, "half_edges", list, "half-edge surface")
     count = len(records)
-    if count == 0 or count % 2:
-        raise TriangulationError(f"half-edge surface: {count} half-edges cannot be paired into edges")
-    partner, successor, length, tail = [], [], [], []
-    for i, record in enumerate(records):
-        if not isinstance(record, Mapping):
-            raise FormatError(f"half-edge {i} must be an object with 'partner', 'successor' and 'length'")
-        for key, into in (("partner", partner), ("successor", successor)):
-            value = record.get(key)
-            if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value < count:
-                raise TriangulationError(f"half-edge {i}: {key} {value!r} is not a half-edge number 0..{count - 1}")
-            into.append(value)
-        if "length" not in record:
-            raise TriangulationError(f"half-edge {i} has no length")
-        length.append(record["length"])
-        tail.append(record.get("puncture"))
-    for i in range(count):
-        j = partner[i]
-        if j == i:
-            raise TriangulationError(f"half-edge {i} is its own partner; partners are the two different halves of an edge")
-        if partner[j] != i:
-            raise TriangulationError(f"half-edge {i}: partner {j} does not name {i} as its partner")
-    for i in range(count):
-        steps = _cycle_length(successor, i)
-        if steps != 3:
-            raise TriangulationError(
-                f"half-edge {i}: following successors from it {_describe_cycle(steps)}, so its face is not a triangle"
-            )
-    if len(set(successor)) != count:
-        raise TriangulationError("two half-edges have the same successor")
+    partner, successor, tail = _halfedge_records(records)
+    _check_halfedge_gluing(partner, successor)
     # label half-edges: edge k for the k-th partner pair in order, lower number forwards
     label: dict[int, int] = {}
     lengths: list[Any] = []
@@ -197,6 +170,49 @@ def _from_halfedges(data: Mapping, backend: Any) -> DecoratedTriangulation:
         by_label = {label[i]: tail[i] for i in range(count)}
         punctures = [[by_label[e], by_label[~e]] for e in range(len(lengths))]
     return DecoratedTriangulation(faces, lengths, punctures, backend)
+
+
+def _halfedge_records(records: list) -> tuple[list[int], list[int], list[Any]]:
+    """Partner, successor and puncture (or None) of every half-edge record, each checked to
+    be there and to name a half-edge."""
+    count = len(records)
+    if count == 0 or count % 2:
+        raise TriangulationError(f"half-edge surface: {count} half-edges cannot be paired into edges")
+    partner: list[int] = []
+    successor: list[int] = []
+    tail: list[Any] = []
+    for i, record in enumerate(records):
+        if not isinstance(record, Mapping):
+            raise FormatError(f"half-edge {i} must be an object with 'partner', 'successor' and 'length'")
+        for key, into in (("partner", partner), ("successor", successor)):
+            value = record.get(key)
+            if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value < count:
+                raise TriangulationError(f"half-edge {i}: {key} {value!r} is not a half-edge number 0..{count - 1}")
+            into.append(value)
+        if "length" not in record:
+            raise TriangulationError(f"half-edge {i} has no length")
+        tail.append(record.get("puncture"))
+    return partner, successor, tail
+
+
+def _check_halfedge_gluing(partner: list[int], successor: list[int]) -> None:
+    """Partners are an involution without fixed points and successors a permutation of order
+    three on every half-edge (the faces are triangles)."""
+    count = len(partner)
+    for i in range(count):
+        j = partner[i]
+        if j == i:
+            raise TriangulationError(f"half-edge {i} is its own partner; partners are the two different halves of an edge")
+        if partner[j] != i:
+            raise TriangulationError(f"half-edge {i}: partner {j} does not name {i} as its partner")
+    for i in range(count):
+        steps = _cycle_length(successor, i)
+        if steps != 3:
+            raise TriangulationError(
+                f"half-edge {i}: following successors from it {_describe_cycle(steps)}, so its face is not a triangle"
+            )
+    if len(set(successor)) != count:
+        raise TriangulationError("two half-edges have the same successor")
 
 
 def _to_halfedges(t: DecoratedTriangulation) -> dict[str, Any]:

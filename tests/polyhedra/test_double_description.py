@@ -1,10 +1,19 @@
-"""The fast double description of cones in the orthant against pycddlib's."""
+"""The fast double description of cones in the orthant, and of other pointed cones through
+it, against pycddlib's."""
 
 from __future__ import annotations
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+from strategies import PROPERTY
 
+from hyperfan.errors import InternalError
+from hyperfan.numbers.linalg import rank
+from hyperfan.numbers.signs import tight_masks
+from hyperfan.polyhedra import cdd_adapter
 from hyperfan.polyhedra.cone import Cone
+from hyperfan.polyhedra.double_description import pointed_cone_incidences
 from hyperfan.secondary.triangulation_cone import triangulation_cone
 from hyperfan.surface.library import random_surface, sphere, tetrahedron
 
@@ -62,3 +71,32 @@ def test_a_released_triangulation_cone_answers_as_before():
     assert "forms" not in tc.__dict__ and tc.cone is cone
     assert [tc.weakly_delaunay_on_facet(i) for i in range(len(tc.cone.facets))] == before
     assert tc.forms == forms and tc.trivial_edges == ()
+
+
+@st.composite
+def pointed_cones(draw):
+    """Rows of a pointed cone that is not an orthant: the rows of an orthant and some random
+    ones (which cut it further: it stays pointed, and may lose dimensions), all moved by a
+    random invertible integer matrix, in random order."""
+    dim = draw(st.integers(1, 5))
+    change = draw(st.lists(st.lists(st.integers(-3, 3), min_size=dim, max_size=dim), min_size=dim, max_size=dim).filter(lambda m: rank(m) == dim))
+    extra = draw(st.lists(st.lists(st.integers(-2, 3), min_size=dim, max_size=dim), max_size=8))
+    rows = [tuple(int(i == j) for j in range(dim)) for i in range(dim)] + [tuple(r) for r in extra]
+    moved = [tuple(sum(r[k] * change[k][j] for k in range(dim)) for j in range(dim)) for r in rows]  # row . M: the cone M^-1 C
+    return draw(st.permutations(moved)), dim
+
+
+@PROPERTY
+@given(pointed_cones())
+def test_pointed_cone_incidences_agree_with_cdd(case):
+    rows, dim = case
+    rays, masks = pointed_cone_incidences(rows, dim)
+    reference, lineality = cdd_adapter.generators_of([r for r in rows if any(r)], [], dim)
+    assert not lineality
+    assert sorted(rays) == sorted(reference) and len(set(rays)) == len(rays)
+    assert masks == tight_masks(rows, rays)
+
+
+def test_pointed_cone_incidences_refuse_cones_that_are_not_pointed():
+    with pytest.raises(InternalError):
+        pointed_cone_incidences([(1, 0, 0), (0, 1, 0)], 3)
