@@ -16,6 +16,11 @@ it has one, built in place), with a forced ``compileall`` of both.  Instructions
 ``--timed N`` also times ``N`` runs of each tree, interleaved (baseline, now, baseline, ...),
 and reports the medians of wall-clock and CPU time and their ratio.
 
+``--library`` also counts the library-call path: a process that imports hyperfan and calls
+``secondary_fan`` on each surface (with the garbage collector as Python starts it: only the
+command line pauses it), and ``--planar`` the planar traversal, ``hyperfan planar`` on
+:data:`PLANAR` (10 points, 2573 regular triangulations).
+
 Needs ``valgrind`` (``apt-get install valgrind``); writes ``benchmarks/results/instructions.md``.
 """
 
@@ -42,6 +47,11 @@ EXAMPLES = {
 }
 # the commit before the compiled double description and the other changes of 2026-12-14
 DEFAULT_BASELINE = "ab902fb"
+LIBRARY_CALL = (
+    "import sys; from hyperfan.surface.formats import read_surface; "
+    "from hyperfan.secondary.traversal import secondary_fan; print(secondary_fan(read_surface(sys.argv[1])).f_vector)"
+)
+PLANAR = [(0, 0), (4, 4), (5, 5), (5, 6), (6, 6), (6, 17), (9, 10), (12, 9), (19, 14), (20, 6)]
 
 
 def instructions(command: list[str], cwd: Path) -> int:
@@ -79,6 +89,8 @@ def main() -> None:
     parser.add_argument("--baseline", default=DEFAULT_BASELINE, help=f"git revision to compare with (default {DEFAULT_BASELINE})")
     parser.add_argument("--surfaces", default=",".join(EXAMPLES), help="comma-separated, from: " + ", ".join(EXAMPLES))
     parser.add_argument("--timed", type=int, default=0, metavar="N", help="also time N interleaved runs of each tree")
+    parser.add_argument("--library", action="store_true", help="also count secondary_fan called from Python on each surface")
+    parser.add_argument("--planar", action="store_true", help="also count hyperfan planar on a 10-point configuration")
     args = parser.parse_args()
     if shutil.which("valgrind") is None:
         raise SystemExit("count_instructions: needs valgrind (apt-get install valgrind)")
@@ -112,6 +124,10 @@ def main() -> None:
             after = instructions(command, ROOT)
             rows.append((f"hyperfan fan {name}", before, after))
             print(f"{name}: {before / 1e6:.1f} M -> {after / 1e6:.1f} M ({before / after:.2f}x)", file=sys.stderr)
+            if args.library:
+                call = [sys.executable, "-c", LIBRARY_CALL, surface]
+                rows.append((f"secondary_fan({name}) from Python", instructions(call, baseline), instructions(call, ROOT)))
+                print(f"{rows[-1][0]}: {rows[-1][1] / 1e6:.1f} M -> {rows[-1][2] / 1e6:.1f} M", file=sys.stderr)
             if args.timed:
                 runs: dict[str, list[tuple[float, float]]] = {"baseline": [], "now": []}
                 for _ in range(args.timed):
@@ -120,13 +136,20 @@ def main() -> None:
                 medians = {k: (statistics.median(w for w, _ in v), statistics.median(c for _, c in v)) for k, v in runs.items()}
                 times.append((name, medians["baseline"], medians["now"]))
                 print(f"{name}: {medians['baseline'][0]:.3f} s -> {medians['now'][0]:.3f} s wall", file=sys.stderr)
+        if args.planar:
+            points = Path(folder) / "points.txt"
+            points.write_text("".join(f"{x} {y}\n" for x, y in PLANAR))
+            command = [sys.executable, "-m", "hyperfan", "planar", str(points), "--quiet"]
+            rows.append(("hyperfan planar (10 points)", instructions(command, baseline), instructions(command, ROOT)))
+            print(f"{rows[-1][0]}: {rows[-1][1] / 1e6:.1f} M -> {rows[-1][2] / 1e6:.1f} M", file=sys.stderr)
     stamp = datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M")
     lines = [
         "# Instructions executed by `hyperfan fan` (callgrind), against a baseline",
         "",
         f"Command: `python3 {' '.join(shlex.quote(a) for a in sys.argv)}`; {stamp} (UTC).  "
         f"Baseline {commit}, working tree at {head}{' with uncommitted changes' if dirty else ''}; Python {sys.version.split()[0]}.  "
-        "Millions of instructions of the whole process (`python3 -m hyperfan fan SURFACE --quiet`).",
+        "Millions of instructions of the whole process (`python3 -m hyperfan fan SURFACE --quiet`, "
+        "or the library call or `hyperfan planar` where named).",
         "",
         f"| process | baseline {commit} | now | ratio |",
         "| --- | ---: | ---: | ---: |",

@@ -183,13 +183,13 @@ def _parse_fraction(value: Any, what: str) -> Fraction:
 
 
 _SHORT_TEXT = 4000  # decimal strings this short are within Python's conversion limit
-_LONG_RATIONAL = re.compile(r"([+-]?)([0-9]*)(?:\.([0-9]*))?(?:/([0-9]+))?\Z")
+_LONG_RATIONAL = r"([+-]?)([0-9]*)(?:\.([0-9]*))?(?:/([0-9]+))?\Z"  # compiled when first used
 
 
 def _long_fraction(text: str) -> Fraction:
     """``Fraction(text)`` for the forms hyperfan reads (``"-p/q"``, ``"p"``, ``"1.25"``), with
     the long integers read by :func:`parse_integer` (no digit limit)."""
-    match = _LONG_RATIONAL.match(text)
+    match = re.match(_LONG_RATIONAL, text)
     if match is None or not (match.group(2) or match.group(3)) or (match.group(3) is not None and match.group(4)):
         raise ValueError(text)
     sign, whole, decimals, denominator = match.groups()

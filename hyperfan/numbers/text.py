@@ -31,8 +31,9 @@ __all__ = ["format_integer", "parse_integer", "json_dumps", "json_loads"]
 # Python's own conversion is allowed and quickest.
 _SHORT_BITS = 14000
 _SHORT_DIGITS = 4000
-_INTEGER = re.compile(r"\s*[+-]?[0-9]+\s*\Z")
-_PLACEHOLDER = re.compile(r'"\\u0000hyperfan-integer-([0-9]+)\\u0000"')
+# patterns of the rare long paths, compiled when first used (re caches them), not at import
+_INTEGER = r"\s*[+-]?[0-9]+\s*\Z"
+_PLACEHOLDER = r'"\\u0000hyperfan-integer-([0-9]+)\\u0000"'
 
 
 def format_integer(value: int) -> str:
@@ -47,7 +48,7 @@ def parse_integer(text: str) -> int:
     for ``int``), however long; :class:`ValueError` if it is not one."""
     if len(text) <= _SHORT_DIGITS:
         return int(text)
-    if not _INTEGER.match(text):
+    if not re.match(_INTEGER, text):
         raise ValueError(f"invalid literal for an integer: {text[:40]!r}...")
     text = text.strip()
     return int(flint.fmpz(text[1:] if text[0] == "+" else text))
@@ -64,7 +65,7 @@ def json_dumps(data: Any, **options: Any) -> str:
     # Rare: replace each long integer by a unique string, then that string's JSON by the digits.
     found: list[str] = []
     text = json.dumps(_with_placeholders(data, found), **options)
-    return _PLACEHOLDER.sub(lambda m: found[int(m.group(1))], text)
+    return re.sub(_PLACEHOLDER, lambda m: found[int(m.group(1))], text)
 
 
 def json_loads(text: str | bytes) -> Any:
