@@ -25,7 +25,7 @@ from typing import Any
 
 import flint
 
-__all__ = ["format_integer", "parse_integer", "json_dumps", "json_loads"]
+__all__ = ["format_integer", "parse_integer", "format_vectors", "json_dumps", "json_loads"]
 
 # Below this many bits an integer has fewer than 4300 decimal digits (4300 * log2(10) > 14284):
 # Python's own conversion is allowed and quickest.
@@ -52,6 +52,16 @@ def parse_integer(text: str) -> int:
         raise ValueError(f"invalid literal for an integer: {text[:40]!r}...")
     text = text.strip()
     return int(flint.fmpz(text[1:] if text[0] == "+" else text))
+
+
+def format_vectors(vectors: Any) -> str:
+    """``repr([list(v) for v in vectors])`` for integer vectors, however long the integers
+    (what a ``repr`` that pastes back writes).
+
+    >>> format_vectors([(1, -2), (3, 4)])
+    '[[1, -2], [3, 4]]'
+    """
+    return "[" + ", ".join("[" + ", ".join(map(format_integer, v)) + "]" for v in vectors) + "]"
 
 
 def json_dumps(data: Any, **options: Any) -> str:

@@ -30,6 +30,7 @@ from ..errors import InputError
 from ..numbers import dot, primitive_integer_vector
 from ..numbers.linalg import canonical_basis, kernel, project_orthogonally, rank
 from ..numbers.signs import facet_candidates, tight_masks
+from ..numbers.text import format_vectors
 from .double_description import orthant_incidences, unit_vectors
 from .face_lattice import FaceLattice, bit_indices, build_face_lattice, cone_faces
 
@@ -334,7 +335,7 @@ class Cone:
         return hash(self.key)
 
     def __repr__(self) -> str:
-        rays = [list(r) for r in self.rays]
+        rays = format_vectors(self.rays)
         if self.lineality:
-            return f"Cone.from_rays({rays}, lineality={[list(v) for v in self.lineality]})"
+            return f"Cone.from_rays({rays}, lineality={format_vectors(self.lineality)})"
         return f"Cone.from_rays({rays}, ambient_dim={self.ambient_dim})"

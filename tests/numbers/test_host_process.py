@@ -97,6 +97,8 @@ def test_long_integers_cross_pycddlib_and_the_fan_files_with_the_limit_on(tmp_pa
     assert cone.rays == ((1, HUGE), (HUGE, 1))
     assert cone.facets == ((-1, HUGE), (HUGE, -1))
     assert sys.get_int_max_str_digits() == 4300  # restored after the call that needed it lifted
+    digits = format_integer(HUGE)  # the repr does not fail (Python's parser itself would refuse to read it back)
+    assert repr(cone) == f"Cone.from_rays([[1, {digits}], [{digits}, 1]], ambient_dim=2)"
     fan = Fan([(1, 0), (HUGE, 1), (0, 1), (-1, -1)], [[0, 1], [1, 2], [2, 3], [3, 0]])
     for fmt in ("hyperfan", "polymake", "gfan"):
         path = tmp_path / f"fan.{fmt}"
