@@ -10,6 +10,7 @@ from ..errors import FormatError
 from ..polyhedra.fan_formats import FanFile, read_fan
 from ..polyhedra.polytopal import check_certificate, polytopality
 from ..polyhedra.verify import verify
+from .progress import add_quiet_argument
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -24,6 +25,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     check.add_argument("fan", help="fan file: hyperfan JSON, streamed hyperfan .jsonl, polymake JSON (PolyhedralFan) or gfan text")
     check.add_argument("--support", choices=["complete", "orthant", "none"], help="the support to check against ('none': only the fan axioms)")
     check.add_argument("--json", action="store_true", help="print the report as JSON")
+    add_quiet_argument(check)
     check.set_defaults(func=run_verify)
 
     poly = subparsers.add_parser(
@@ -36,6 +38,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     poly.add_argument("fan", help="fan file: hyperfan JSON, streamed hyperfan .jsonl, polymake JSON (PolyhedralFan) or gfan text")
     poly.add_argument("--certificate", metavar="FILE", help="write the certificate (heights and polyhedron, or a Farkas certificate) to FILE")
     poly.add_argument("--check", metavar="CERTIFICATE", help="instead of deciding, check an existing certificate against FAN (exit 2 if it proves nothing)")
+    add_quiet_argument(poly)
     poly.set_defaults(func=run_polytopal)
 
 
@@ -47,9 +50,11 @@ def read_any_fan(path: str) -> FanFile:
 
 
 def run_verify(args: argparse.Namespace) -> int:
-    fan_file = read_any_fan(args.fan)
+    with args.phases.phase("reading"):
+        fan_file = read_any_fan(args.fan)
     support = fan_file.support if args.support is None else args.support
-    report = verify(fan_file.fan, support=None if support == "none" else support)
+    with args.phases.phase("verify", "checks") as progress:
+        report = verify(fan_file.fan, support=None if support == "none" else support, progress=progress)
     if args.json:
         print(json.dumps(report.to_data(), indent=1))
     else:
@@ -58,7 +63,8 @@ def run_verify(args: argparse.Namespace) -> int:
 
 
 def run_polytopal(args: argparse.Namespace) -> int:
-    fan = read_any_fan(args.fan).fan
+    with args.phases.phase("reading"):
+        fan = read_any_fan(args.fan).fan
     if args.check:
         try:
             data = json.loads(Path(args.check).read_text())
@@ -69,7 +75,8 @@ def run_polytopal(args: argparse.Namespace) -> int:
         proved = check_certificate(fan, data)
         print(proved)
         return 0 if data.get("polytopal") is True else 1
-    result = polytopality(fan)
+    with args.phases.phase("polytopal", "steps") as progress:
+        result = polytopality(fan, progress=progress)
     if result.polytopal:
         print(f"polytopal: the inner normal fan of a polyhedron with {len(fan)} vertices (heights checked exactly)")
     elif result.reason == "not polytopal":
