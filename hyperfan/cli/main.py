@@ -10,6 +10,7 @@ fan, not polytopal), 2 bad input.
 from __future__ import annotations
 
 import argparse
+import gc
 import importlib
 import os
 import sys
@@ -69,6 +70,13 @@ def main(argv: Sequence[str] | None = None, started: float | None = None) -> int
     args.argv = argv  # the command line, as the files a command writes record it
     quiet = getattr(args, "quiet", False)
     args.phases = Phases(sys.stderr, enabled=not quiet and sys.stderr.isatty(), started=started, delay=_progress_delay())
+    # The command line, not the library, sets the process up: no cyclic garbage collection
+    # (a traversal makes no reference cycles and runs 15-40 % faster without the collector's
+    # scans) and no limit on decimal conversions of long integers.  Restored on return.
+    collecting, digits = gc.isenabled(), getattr(sys, "get_int_max_str_digits", int)()  # no limit before 3.10.7
+    gc.disable()
+    if digits:
+        sys.set_int_max_str_digits(0)
     try:
         return int(args.func(args) or 0)
     except InputError as error:
@@ -80,6 +88,11 @@ def main(argv: Sequence[str] | None = None, started: float | None = None) -> int
     except KeyboardInterrupt:
         print(f"hyperfan {args.command}: interrupted", file=sys.stderr)
         return 130
+    finally:
+        if digits:
+            sys.set_int_max_str_digits(digits)
+        if collecting:
+            gc.enable()
 
 
 CLOSED_PIPE_STATUS = 141  # 128 + SIGPIPE: what the shell reports for a C tool writing into a closed pipe
