@@ -9,7 +9,7 @@ A run (:func:`hyperfan.secondary.parallel.run_reverse_search`) keeps two files:
     roots of the subtrees not walked yet, as lists of triangulations in surface format;
     subtrees being walked when the state was written count as pending), ``elapsed``
     (seconds of computation so far), ``complete`` and ``arithmetic`` (the number backend).
-``PATH.cones.jsonl``  the cone stream (:mod:`hyperfan.secondary.fan_stream`).
+``PATH.cones.jsonl``  the cone stream (:mod:`hyperfan.io.stream`).
 
 Invariant: the first ``cones`` cone lines of the stream and the subtrees below ``pending``
 partition the reverse-search tree.  The stream is only appended to, and flushed to disk

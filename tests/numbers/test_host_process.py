@@ -15,11 +15,10 @@ import pytest
 from hyperfan.numbers import format_integer, format_rational, parse_integer, parse_rational, to_fraction
 from hyperfan.numbers.text import json_dumps, json_loads
 from hyperfan.planar.fan import secondary_fan as planar_secondary_fan
-from hyperfan.planar.formats import fan_to_gfan, fan_to_polymake, read_gfan_fan, read_polymake_fan
 from hyperfan.planar.points import PointConfiguration
 from hyperfan.polyhedra.cone import Cone
 from hyperfan.polyhedra.fan import Fan
-from hyperfan.polyhedra.fan_formats import parse_fan, read_fan, write_fan
+from hyperfan.io import parse_fan, read_fan, to_text, write_fan
 from hyperfan.secondary.traversal import secondary_fan
 from hyperfan.surface.formats import dumps, read_surface, write_surface
 from hyperfan.surface.library import tetrahedron, thrice_punctured_sphere
@@ -103,8 +102,8 @@ def test_long_integers_cross_pycddlib_and_the_fan_files_with_the_limit_on(tmp_pa
     for fmt in ("hyperfan", "polymake", "gfan"):
         path = tmp_path / f"fan.{fmt}"
         write_fan(fan, path, format=fmt)
-        assert read_fan(path).fan == fan, fmt
-    assert parse_fan(path.read_text()).fan.rays == fan.rays
+        assert read_fan(path) == fan, fmt
+    assert parse_fan(path.read_text()).rays == fan.rays
 
 
 def test_long_numbers_in_surface_and_planar_files_with_the_limit_on(tmp_path, digit_limit):
@@ -115,7 +114,8 @@ def test_long_numbers_in_surface_and_planar_files_with_the_limit_on(tmp_path, di
     assert format_rational(length) in dumps(t)
     config = PointConfiguration([(0, 0), (HUGE, 0), (0, 1), (1, 1)])
     fan = planar_secondary_fan(config)
-    rays, lineality, cones = read_gfan_fan(fan_to_gfan(fan))
-    assert sorted(rays) == sorted(fan.rays) and max(abs(x) for r in rays for x in r) > 10**4300
-    polymake_rays, _, _ = read_polymake_fan(json_loads(json_dumps(fan_to_polymake(fan))))
-    assert sorted(polymake_rays) == sorted(tuple(Fraction(x) for x in r) for r in fan.rays)
+    back = parse_fan(to_text(fan, "gfan"))
+    assert back == fan and back.rays == fan.rays and max(abs(x) for r in back.rays for x in r) > 10**4300
+    polymake = parse_fan(to_text(fan, "polymake"))
+    assert polymake == fan and polymake.rays == fan.rays
+    assert parse_fan(to_text(fan, "hyperfan")).fan_cones == fan.fan_cones
