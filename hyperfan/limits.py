@@ -91,9 +91,11 @@ def load_json(text: str | bytes, where: str) -> Any:
             text = text.decode("utf-8")
         except UnicodeDecodeError as error:
             raise FormatError(f"{where}: not a text file (byte {error.start} is not UTF-8)") from None
+    from .numbers.text import json_loads  # long integers through FLINT, not quadratic
+
     check_digits(text, where)
     try:
-        return json.loads(text)
+        return json_loads(text)
     except json.JSONDecodeError as error:
         raise FormatError(f"{where}: malformed JSON at line {error.lineno}, column {error.colno}: {error.msg}") from None
     except RecursionError:  # Python's JSON decoder counts its nesting against the recursion limit

@@ -31,12 +31,12 @@ load when first used.
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Any
 
 from ..errors import FormatError, InputError, InternalError
 from ..limits import check_digits, load_json
+from ..numbers.text import json_dumps
 
 __all__ = ["FORMATS", "read_fan", "parse_fan", "write_fan", "to_text", "atomic_write"]
 
@@ -138,11 +138,11 @@ def to_text(fan: Any, format: str = "hyperfan", command: str | None = None, supp
     if format == "hyperfan":
         from .fan_json import fan_to_data
 
-        return json.dumps(fan_to_data(fan, command, support, progress), separators=(",", ":")) + "\n"
+        return json_dumps(fan_to_data(fan, command, support, progress), separators=(",", ":")) + "\n"
     if format == "orbits":
         from .orbits import orbits_to_data
 
-        return json.dumps(orbits_to_data(fan, command), separators=(",", ":")) + "\n"
+        return json_dumps(orbits_to_data(fan, command), separators=(",", ":")) + "\n"
     if format == "polymake":
         from .polymake import to_polymake_text
 

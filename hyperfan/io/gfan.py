@@ -12,13 +12,13 @@ secondary fans' order is gfan's).
 
 from __future__ import annotations
 
-import json
 import re
 from typing import Any, Iterable, Optional, Sequence
 
 from ..errors import FormatError
 from ..limits import check_dimension, load_json
-from ..numbers import parse_rational
+from ..numbers.text import json_dumps
+from ..numbers import format_integer, parse_rational
 from ..numbers.linalg import kernel
 from ..polyhedra.fan import Fan
 from .fan_json import support_from_data, support_to_data
@@ -100,7 +100,7 @@ def to_gfan_text(fan: Fan, support: Any = None) -> str:
     simplicial = all(len(face) == dim - lin for face, dim in fan.faces.items())
 
     def rows(vectors: Iterable[Sequence[int]]) -> list[str]:
-        return [" ".join(map(str, v)) for v in vectors]
+        return [" ".join(map(format_integer, v)) for v in vectors]
 
     def cone_lines(groups: dict[int, list[tuple[int, ...]]], order: bool = True) -> list[str]:
         lines = []
@@ -134,7 +134,7 @@ def to_gfan_text(fan: Fan, support: Any = None) -> str:
     support = fan.support if support is None else support
     out = ["_application fan", "_version 2.2", "_type SymmetricFan", ""]
     if support is not None:
-        out.insert(0, _SUPPORT + json.dumps(support_to_data(support), separators=(",", ":")))
+        out.insert(0, _SUPPORT + json_dumps(support_to_data(support), separators=(",", ":")))
     for name, lines in sections:
         out.extend([name, *lines, ""])
     return "\n".join(out[:-1]) + "\n"

@@ -15,11 +15,11 @@ otherwise, so ``check_fan`` and every property see the same fan).
 
 from __future__ import annotations
 
-import json
 from typing import Any, Optional
 
 from ..errors import FormatError
 from ..limits import check_dimension
+from ..numbers.text import json_dumps
 from ..numbers import format_rational, parse_rational
 from ..polyhedra.cone import Cone
 from ..polyhedra.fan import Fan
@@ -134,4 +134,4 @@ def to_polymake_data(fan: Fan, support: Any = None) -> dict[str, Any]:
 
 
 def to_polymake_text(fan: Fan, support: Any = None) -> str:
-    return json.dumps(to_polymake_data(fan, support), separators=(",", ":")) + "\n"
+    return json_dumps(to_polymake_data(fan, support), separators=(",", ":")) + "\n"

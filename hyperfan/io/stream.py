@@ -46,6 +46,7 @@ from ..polyhedra.face_lattice import fan_f_vector
 from ..secondary.assembly import assemble_fan
 from ..secondary.records import ConeRecord, records_of_fan
 from ..secondary.traversal import SurfaceFan
+from ..numbers.text import json_dumps, json_loads
 from ..surface.formats import from_data, to_data
 from ..surface.triangulation import DecoratedTriangulation
 from .atomic import atomic_writer
@@ -76,7 +77,7 @@ def header(surface: DecoratedTriangulation, root_point: tuple[int, ...]) -> dict
 
 
 def dump_line(data: dict[str, Any]) -> str:
-    return json.dumps(data, separators=(",", ":")) + "\n"
+    return json_dumps(data, separators=(",", ":")) + "\n"
 
 
 def _open(path: str | Path) -> IO[str]:
@@ -174,7 +175,7 @@ def is_stream_file(path: str | Path) -> bool:
     if STREAM_FORMAT not in first:
         return False
     try:
-        head = json.loads(first)
+        head = json_loads(first)
     except json.JSONDecodeError:
         return False
     return isinstance(head, dict) and head.get("format") == STREAM_FORMAT

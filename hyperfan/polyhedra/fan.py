@@ -45,7 +45,6 @@ from typing import TYPE_CHECKING, Any, Iterable, NamedTuple, Optional, Sequence
 
 from ..cached import cached_property
 from ..errors import InputError
-from ..gc_pause import paused_garbage_collector
 from ..numbers import primitive_integer_vector
 from ..numbers.linalg import canonical_basis, project_orthogonally
 from .cone import Cone
@@ -259,8 +258,7 @@ class Fan:
         indices, with its dimension: each face once, top down from the maximal cones' facets
         (:func:`.face_lattice.fan_faces`).  Meaningful for a valid fan."""
         bottom = self.lineality_dim
-        with paused_garbage_collector():
-            return fan_faces(self._cones_for_faces(), bottom, lowest=bottom + 1)[0]
+        return fan_faces(self._cones_for_faces(), bottom, lowest=bottom + 1)[0]
 
     @cached_property
     def f_vector(self) -> tuple[int, ...]:
@@ -280,8 +278,7 @@ class Fan:
                 counts[dim - bottom - 1] += 1
             result = tuple(counts)
         else:
-            with paused_garbage_collector():
-                by_dim = fan_f_vector(self._cones_for_faces(), bottom, bottom + 1, progress)
+            by_dim = fan_f_vector(self._cones_for_faces(), bottom, bottom + 1, progress)
             result = tuple(by_dim.get(d, 0) for d in range(bottom + 1, self.dim + 1))
         self.__dict__["f_vector"] = result
         return result
