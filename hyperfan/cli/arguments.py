@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import math
 
-__all__ = ["positive_int", "positive_seconds"]
+__all__ = ["positive_int", "seconds"]
 
 
 def positive_int(text: str) -> int:
@@ -19,12 +19,12 @@ def positive_int(text: str) -> int:
     return value
 
 
-def positive_seconds(text: str) -> float:
-    """A finite number of seconds greater than 0 (``--checkpoint-interval``)."""
+def seconds(text: str) -> float:
+    """A finite number of seconds, at least 0 (``--checkpoint-interval``; 0: every time)."""
     try:
         value = float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds") from None
-    if not math.isfinite(value) or value <= 0:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a finite number of seconds greater than 0")
+    if not math.isfinite(value) or value < 0:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a finite number of seconds, at least 0")
     return value

@@ -95,9 +95,7 @@ def run_bench(args: argparse.Namespace) -> int:
             where = "" if args.surface else " (hyperfan is not run from its repository: pass --surface FILE)"
             raise InputError(f"surface file {path} not found{where}")
     json_path, csv_path = args.json, args.csv
-    if args.output_dir:
-        if not Path(args.output_dir).is_dir():
-            raise InputError(f"--output-dir {args.output_dir}: no such folder")
+    if args.output_dir:  # a folder (checked before the command, cli/output_paths.py)
         json_path = json_path or str(Path(args.output_dir) / "backends.json")
         csv_path = csv_path or str(Path(args.output_dir) / "backends.csv")
     for path, option in ((json_path, "--json"), (csv_path, "--csv")):

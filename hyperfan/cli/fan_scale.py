@@ -9,7 +9,7 @@ import shlex
 
 from ..errors import InputError
 from ..io import write_fan
-from .arguments import positive_int, positive_seconds
+from .arguments import seconds
 
 __all__ = ["add_scale_arguments", "uses_scale", "run_scale"]
 
@@ -23,7 +23,7 @@ def add_scale_arguments(parser: argparse.ArgumentParser) -> None:
         "streamed fan file (hyperfan-fan-stream/1, one maximal cone per line).",
     )
     scale.add_argument("--reverse-search", action="store_true", help="use reverse search even serially")
-    scale.add_argument("-j", "--jobs", type=positive_int, default=1, metavar="N", help="worker processes (default 1)")
+    scale.add_argument("-j", "--jobs", type=int, default=1, metavar="N", help="worker processes (default 1)")
     scale.add_argument(
         "--dask",
         nargs="?",
@@ -39,7 +39,7 @@ def add_scale_arguments(parser: argparse.ArgumentParser) -> None:
         "(or straight to OUTPUT if it ends in .jsonl, without ever holding the whole fan in memory)",
     )
     scale.add_argument(
-        "--checkpoint-interval", type=positive_seconds, default=60.0, metavar="SECONDS", help="seconds between checkpoints (default 60)"
+        "--checkpoint-interval", type=seconds, default=60.0, metavar="SECONDS", help="seconds between checkpoints (default 60)"
     )
     scale.add_argument("--resume", action="store_true", help="continue the run kept at --checkpoint PATH")
     scale.add_argument(
