@@ -40,9 +40,18 @@ COMMANDS = {
 }
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse's parser, except that its help and usage messages meet a closed pipe like every
+    other output (some Python versions' argparse ignores the error, others raise it)."""
+
+    def _print_message(self, message: str, file=None) -> None:  # type: ignore[override]
+        if message:
+            (file or sys.stderr).write(message)
+
+
 def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     """The parser with every subcommand, or only ``command``'s when it is a known one."""
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="hyperfan",
         description="Exact secondary fans of decorated punctured surfaces and planar point sets.",
     )
@@ -122,7 +131,10 @@ def run() -> NoReturn:
     command writes are not affected: they are written before or apart from standard output.
     """
     try:
-        status = main(started=STARTED)
+        try:
+            status = main(started=STARTED)
+        except SystemExit as done:  # argparse's --help and usage errors end this way
+            status = _status_of(done)
         sys.stdout.flush()
     except BrokenPipeError:
         status = _drop_closed_pipe()
@@ -133,6 +145,17 @@ def run() -> NoReturn:
     if threading.active_count() > 1:
         sys.exit(status)
     os._exit(status)
+
+
+def _status_of(done: SystemExit) -> int:
+    """The exit status ``sys.exit(code)`` would give: 0 for ``None``, the number itself, and
+    1 for anything else (which Python prints to standard error first)."""
+    if done.code is None:
+        return 0
+    if isinstance(done.code, int):
+        return done.code
+    print(done.code, file=sys.stderr)
+    return 1
 
 
 def _drop_closed_pipe() -> int:

@@ -47,7 +47,7 @@ def fan_file(tmp_path_factory):
     (["planar", "examples/no such points.txt"], 2),  # bad input still says what is wrong, on standard error
     (["cone", "examples/sphere5.json"], 141),
     (["convert", "examples/sphere6.json", "--to", "polymake"], 141),
-    (["fan", "--help"], 0),  # argparse drops its own help quietly
+    (["fan", "--help"], 141),  # argparse's help too, whichever Python runs it
     (["bench", "--table", "benchmarks/results/backends.json"], 141),
 ])  # fmt: skip
 def test_closed_pipe_ends_quietly(fan_file, command, status):
