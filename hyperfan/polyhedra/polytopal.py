@@ -39,21 +39,23 @@ The "mother of all examples" (Sage's ``RationalPolyhedralFan.is_polytopal``):
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
-from typing import Any, Optional
+from fractions import Fraction
+from typing import Any, Callable, Optional
 
-from ..errors import CertificateError, InternalError
-from ..numbers import dot, format_rational, get_backend, parse_rational, primitive_integer_vector, to_fraction
+import flint
+
+from ..errors import CertificateError, InputError, InternalError
+from ..numbers import dot, format_rational, get_backend, parse_rational, primitive_integer_vector
 from ..numbers.linalg import canonical_basis, kernel, products, project_orthogonally, rank, solve
-from . import cdd_adapter
+from . import cdd_adapter, float_lp
 from .cone import Cone
 from .fan import Fan
 from .verify import Report, verify
 
 IntVector = tuple[int, ...]
 
-__all__ = ["Polytopality", "polytopality", "check_certificate", "CERTIFICATE_FORMAT"]
+__all__ = ["Polytopality", "polytopality", "check_certificate", "CERTIFICATE_FORMAT", "PhaseProgress", "WorkTooLargeError"]
 
 CERTIFICATE_FORMAT = "hyperfan-polytopality/1"
 POLYTOPAL = "polytopal"
@@ -82,6 +84,8 @@ class Polytopality:
     heights: Optional[tuple[tuple[Any, ...], ...]] = None
     polyhedron: Optional[dict[str, Any]] = None
     wall_multipliers: Optional[tuple[tuple[Wall, Any], ...]] = None
+    cone_multipliers: Optional[tuple[tuple[int, tuple[tuple[int, int], ...], Any], ...]] = None
+    method: str = ""
 
     @property
     def polytopal(self) -> bool:
@@ -106,6 +110,10 @@ class Polytopality:
             data["walls"] = [
                 {"cones": list(w.cones), "relation": [list(p) for p in w.relation], "multiplier": format_rational(y)}
                 for w, y in self.wall_multipliers
+            ]
+        if self.cone_multipliers is not None:
+            data["cone_relations"] = [
+                {"cone": k, "relation": [list(p) for p in rel], "multiplier": format_rational(z)} for k, rel, z in self.cone_multipliers
             ]
         if not self.report.is_valid:
             data["violations"] = [v.to_data() for v in self.report.violations]
@@ -173,8 +181,32 @@ def piecewise_linear_basis(fan: Fan, gauge: bool = False) -> tuple[tuple[int, ..
     return kernel(rows, n) if rows else kernel([], n)
 
 
-def polytopality(fan: Fan) -> Polytopality:
-    """Decide exactly whether ``fan`` is the inner normal fan of a polyhedron."""
+PhaseProgress = Callable[[str, int, int], None]
+"""``progress(phase, done, total)``, phase one of :data:`PHASES` (the command line adds
+``"reading"`` before them)."""
+PHASES = ("walls", "solve", "check")
+METHODS = ("auto", "float", "exact")
+BEND = 1e-9  # the smallest normalised bend the proposer must reach before its heights are tried
+DENOMINATORS = (10**6, 10**12, None)  # rational reconstruction bounds, None: the floats themselves
+EXACT_LP_ENTRIES = 4_000_000  # walls x piecewise linear functions: beyond this the exact LP is refused
+
+
+class WorkTooLargeError(InputError):
+    """The exact LP would not fit: raised before it starts, with what it would need."""
+
+
+def polytopality(fan: Fan, progress: Optional[PhaseProgress] = None, method: str = "auto") -> Polytopality:
+    """Decide exactly whether ``fan`` is the inner normal fan of a polyhedron.
+
+    ``method``: ``"auto"`` (the floating-point proposer of :mod:`.float_lp`, its answer made
+    exact and checked; the exact LP if it does not survive or SciPy is missing), ``"float"``
+    (the proposer only), ``"exact"`` (the exact LP only).  Whatever the method, what is
+    returned has been checked exactly by the local criterion of :func:`check_certificate`.
+    """
+    if method not in METHODS:
+        raise InputError(f"unknown polytopality method {method!r}: use one of {', '.join(METHODS)}")
+    phase = progress or (lambda _phase, _done, _total: None)
+    phase("walls", 0, len(fan))
     hull = fan.convex_hull()
     report = verify(fan, support=hull)
     if not report.is_valid:
@@ -182,6 +214,93 @@ def polytopality(fan: Fan) -> Polytopality:
             return Polytopality(fan, NON_CONVEX, report, hull)
         return Polytopality(fan, NOT_A_FAN, report, hull)
     walls = walls_of(fan)
+    relations = cone_relations(fan)
+    phase("walls", len(fan), len(fan))
+    if method != "exact":
+        if not float_lp.available():
+            if method == "float":
+                raise InputError("the method 'float' needs SciPy: pip install 'hyperfan[lp]'")
+        else:
+            found = _proposed(fan, hull, report, walls, relations, phase)
+            if found is not None:
+                return found
+            if method == "float":
+                raise InternalError("the floating-point proposal did not survive the exact check")
+    return _exact(fan, hull, report, walls, relations, phase)
+
+
+def _admissible(values: list[Any], walls: list[Wall], relations: list[tuple[int, tuple[tuple[int, int], ...]]]) -> bool:
+    """Exactly: h bends strictly the right way at every wall and is linear on every cone."""
+    return all(sum(c * values[r] for r, c in rel) == 0 for _, rel in relations) and all(
+        sum(c * values[r] for r, c in wall.relation) < 0 for wall in walls
+    )
+
+
+def _reconstructed(floats: list[float], bound: Optional[int]) -> list[Fraction]:
+    """Exact rationals near ``floats``: the best with denominator at most ``bound``, or the
+    floats' own (dyadic) values."""
+    return [Fraction(x) if bound is None else Fraction(x).limit_denominator(bound) for x in floats]
+
+
+def _proposed(fan: Fan, hull: Cone, report: Report, walls: list[Wall], relations: list, phase: PhaseProgress) -> Optional[Polytopality]:
+    """The proposer's heights or Farkas multipliers, made exact and checked; None if they do not survive."""
+    rows = [w.relation for w in walls]
+    cone_rows = [rel for _, rel in relations]
+    phase("solve", 0, 1)
+    bend, floats = float_lp.propose_heights(len(fan.rays), rows, cone_rows)
+    phase("solve", 1, 1)
+    if bend is None or floats is None:
+        return None
+    if bend > BEND:
+        for bound in DENOMINATORS:
+            values = [flint.fmpq(f.numerator, f.denominator) for f in _reconstructed(floats, bound)]
+            if not _admissible(values, walls, relations):
+                continue
+            phase("check", 0, len(fan))
+            heights = _heights(fan, hull, values)
+            if _local_problem(fan, heights) is None:
+                phase("check", len(fan), len(fan))
+                return Polytopality(fan, POLYTOPAL, report, hull, heights, _polyhedron_data(fan, hull, heights), method="floating-point LP, made exact and checked")
+        return None
+    multipliers = float_lp.propose_farkas(len(fan.rays), rows, cone_rows)
+    if multipliers is None:
+        return None
+    y, z = multipliers
+    for bound in DENOMINATORS:
+        wall_y = [max(f, Fraction(0)) for f in _reconstructed(y, bound)]
+        cone_z = _reconstructed(z, bound)
+        if not any(wall_y):
+            continue
+        combined: dict[int, Fraction] = {}
+        for multiplier, rel in [*zip(wall_y, rows), *zip(cone_z, cone_rows)]:
+            if multiplier:
+                for r, c in rel:
+                    combined[r] = combined.get(r, 0) + multiplier * c
+        if not any(combined.values()):
+            phase("check", 1, 1)
+            return Polytopality(
+                fan, NOT_POLYTOPAL, report, hull,
+                wall_multipliers=tuple((w, m) for w, m in zip(walls, wall_y) if m),
+                cone_multipliers=tuple((k, rel, m) for (k, rel), m in zip(relations, cone_z) if m),
+                method="floating-point LP, made exact and checked",
+            )
+    return None
+
+
+def _exact(fan: Fan, hull: Cone, report: Report, walls: list[Wall], relations: list, phase: PhaseProgress) -> Polytopality:
+    """The exact LP (cdd's GMP simplex) over a basis of the piecewise linear functions."""
+    functions = max(len(fan.rays) - len(relations), fan.ambient_dim)
+    entries = len(walls) * functions
+    if entries > EXACT_LP_ENTRIES:
+        bits = max((abs(x).bit_length() for r in fan.rays for x in r), default=1)
+        gib = entries * (48 + fan.ambient_dim * bits // 4) / 2**30
+        raise WorkTooLargeError(
+            f"the exact polytopality LP would have {len(walls)} rows and about {functions} columns "
+            f"({entries:,} entries, about {gib:.1f} GiB, and time growing with it); not started. "
+            + ("The floating-point proposer (SciPy) did not give a certificate that survives the exact check."
+               if float_lp.available() else "Install SciPy (pip install 'hyperfan[lp]') for the floating-point proposer.")
+        )
+    phase("solve", 0, 1)
     basis = piecewise_linear_basis(fan, gauge=True)
     n = len(fan.rays)
     wall_rows = [[0] * n for _ in walls]
@@ -195,11 +314,17 @@ def polytopality(fan: Fan) -> Polytopality:
     status, value, point = cdd_adapter.linear_program(rows, [0] * (k + 1) + [1], maximize=True)
     if status != "optimal" or value is None or point is None:
         raise InternalError(f"the polytopality LP ended with status {status}")
+    phase("solve", 1, 1)
+    phase("check", 0, len(fan))
     if value > 0:
         values = [sum((point[j] * b[r] for j, b in enumerate(basis) if b[r]), get_backend().zero) for r in range(n)]
         heights = _heights(fan, hull, values)
-        return Polytopality(fan, POLYTOPAL, report, hull, heights, _polyhedron_data(fan, hull, heights))
-    return Polytopality(fan, NOT_POLYTOPAL, report, hull, wall_multipliers=_farkas(walls, jumps, k))
+        problem = _local_problem(fan, heights)
+        if problem is not None:
+            raise InternalError(f"the exact LP heights fail the check: {problem}")
+        phase("check", len(fan), len(fan))
+        return Polytopality(fan, POLYTOPAL, report, hull, heights, _polyhedron_data(fan, hull, heights), method="exact LP")
+    return Polytopality(fan, NOT_POLYTOPAL, report, hull, wall_multipliers=_farkas(walls, jumps, k), method="exact LP")
 
 
 def _complement_basis(fan: Fan, support: Cone) -> tuple[IntVector, ...]:
@@ -220,52 +345,62 @@ def _heights(fan: Fan, support: Cone, values: list[Any]) -> tuple[tuple[Any, ...
     return tuple(heights)
 
 
-def _normal_fan_mismatch(fan: Fan, support: Cone, heights: tuple[tuple[Any, ...], ...], exhaustive: bool = False) -> Optional[str]:
-    """Compare the inner normal fan of P = conv(heights) + support^dual with the fan; None if
-    they agree, otherwise what differs.
+def _local_problem(fan: Fan, heights: tuple[tuple[Any, ...], ...]) -> Optional[str]:
+    """The local criterion: None if phi (``<v_C, .>`` on C) is continuous across every interior
+    wall and strictly concave there, otherwise what fails.
 
-    The normal cone N(v_C) of v_C contains C iff every ray r of C attains ``min_u <r, u>``
-    (over all v_u) at v_C (the recession directions are nonnegative on r, as r is in the
-    support).  If that holds for every C and the v_C are distinct, then N(v_C) = C: a generic
-    w in N(v_C) outside C lies in the interior of some C' in N(v_C'), so both v_C and v_C'
-    minimise w, but v_C is the unique minimiser of an interior point of its normal cone.
-    Every vertex of P is some v_C, so the normal fan is exactly the fan.  Cost: one integer
-    matrix product (rays x vertices).  ``exhaustive`` also computes P's facets with cdd and
-    checks that the facet normals through each v_C are exactly the rays of C.
+    *Claim.*  For a valid fan with convex support S (which the verifier proves) this holds iff
+    the inner normal fan of P = conv(v_C) + S^dual is exactly the fan.  *Proof* (if).
+    Continuity across walls makes phi continuous on S: two cones meeting in a face G are
+    joined through cones containing G, consecutive ones sharing a wall (S is convex, so the
+    star of G is connected through its walls).  Along a segment in S that meets no cone of
+    codimension 2 (generic), phi is piecewise linear and its slope drops strictly at every
+    wall crossed; so phi is concave on generic segments, hence on S by continuity, and
+    ``phi(w) = min_C <v_C, w>``: the support function of P, so N(v_C) contains C.  If
+    ``<v_C', w> = phi(w)`` for w in the interior of C, C' != C, then the linear function
+    ``<v_C', .>`` and the concave phi agree on C' and at w, hence on the segments from w to
+    C'; a generic one crosses a wall, where phi bends strictly: impossible.  So v_C is the
+    only minimiser on the interior of C, no other cone's interior meets N(v_C) (a closed
+    convex cone in S, the closure of its interior), and N(v_C) = C; every vertex of P is
+    some v_C.  (Only if: the normal fan of P is the fan, so phi is its support function.)
+    Cost: per interior wall, scalar products with its rays and one ray off it: linear.
     """
-    if len(set(map(tuple, heights))) != len(heights):
-        return "two maximal cones have the same vertex"
-    denominator = 1
-    for v in heights:
-        for x in v:
-            denominator = math.lcm(denominator, int(to_fraction(x).denominator))
-    scaled = [[int(to_fraction(x) * denominator) for x in v] for v in heights]
-    values = products(list(fan.rays), scaled)
-    minima = [min(row) for row in values]
-    for k, rays in enumerate(fan.cone_rays):
-        for r in rays:
-            if values[r][k] != minima[r]:
-                return f"the ray {list(fan.rays[r])} of cone {k} does not attain its minimum over the polyhedron at the cone's vertex"
-    if exhaustive:
-        perp = _complement_basis(fan, support)
-        facets, _equations = cdd_adapter.polyhedron_inequalities(heights, list(support.facets), fan.ambient_dim)
-        normals = [primitive_integer_vector(a) for a in project_orthogonally([f[1:] for f in facets], perp)]
-        for k, (v, rays) in enumerate(zip(heights, fan.cone_rays)):
-            through = {normal for normal, f in zip(normals, facets) if f[0] + dot(f[1:], v) == 0}
-            expected = {fan.rays[r] for r in rays}
-            if through != expected:
-                return f"the normal cone of the vertex of cone {k} has rays {sorted(map(list, through))}, the cone has {sorted(map(list, expected))}"
+    for key, entries in fan.facet_map().items():
+        if len(entries) != 2:
+            continue
+        (i, _), (j, _) = entries
+        difference = [a - b for a, b in zip(heights[i], heights[j])]
+        if any(dot(difference, fan.rays[r]) != 0 for r in key) or any(dot(difference, v) != 0 for v in fan.lineality):
+            return f"the function is not continuous across the wall {sorted(key)} of cones {i} and {j}"
+        q = min(fan.cone_rays[j] - key)
+        if not dot(difference, fan.rays[q]) > 0:
+            return f"the function is not strictly concave across the wall {sorted(key)} of cones {i} and {j}"
+    return None
+
+
+def _facets_mismatch(fan: Fan, support: Cone, heights: tuple[tuple[Any, ...], ...]) -> Optional[str]:
+    """The exhaustive comparison: P's facets computed with cdd, the facet normals through each
+    v_C compared with the rays of C (slow for big fans; the local criterion suffices)."""
+    perp = _complement_basis(fan, support)
+    facets, _equations = cdd_adapter.polyhedron_inequalities(heights, list(support.facets), fan.ambient_dim)
+    normals = [primitive_integer_vector(a) for a in project_orthogonally([f[1:] for f in facets], perp)]
+    for k, (v, rays) in enumerate(zip(heights, fan.cone_rays)):
+        through = {normal for normal, f in zip(normals, facets) if f[0] + dot(f[1:], v) == 0}
+        expected = {fan.rays[r] for r in rays}
+        if through != expected:
+            return f"the normal cone of the vertex of cone {k} has rays {sorted(map(list, through))}, the cone has {sorted(map(list, expected))}"
     return None
 
 
 def _polyhedron_data(fan: Fan, support: Cone, heights: tuple[tuple[Any, ...], ...]) -> dict[str, Any]:
-    problem = _normal_fan_mismatch(fan, support, heights)
-    if problem is not None:
-        raise InternalError(f"the polyhedron of the LP heights has another normal fan: {problem}")
-    inequalities = []
-    for r, ray in enumerate(fan.rays):
-        bound = min(dot(ray, heights[k]) for k, rays in enumerate(fan.cone_rays) if r in rays)
-        inequalities.append([format_rational(-bound), *(str(x) for x in ray)])
+    """P's description; its facet inequalities: one per ray a, ``<a, x> >= phi(a) = <a, v_C>``
+    for any cone C containing a (the heights have been checked)."""
+    first = [-1] * len(fan.rays)
+    for k, rays in enumerate(fan.cone_rays):
+        for r in rays:
+            if first[r] < 0:
+                first[r] = k
+    inequalities = [[format_rational(-dot(ray, heights[first[r]])), *(str(x) for x in ray)] for r, ray in enumerate(fan.rays)]
     return {
         "vertices": [[format_rational(x) for x in v] for v in heights],
         "recession_rays": [list(a) for a in support.facets],
@@ -337,20 +472,10 @@ def _check_heights(fan: Fan, support: Cone, data: dict[str, Any], exhaustive: bo
         raise CertificateError('a polytopal certificate needs "heights", one vector per maximal cone') from None
     if len(heights) != len(fan.cone_rays) or any(len(v) != fan.ambient_dim for v in heights):
         raise CertificateError("the heights do not match the maximal cones")
-    for key, entries in fan.facet_map().items():
-        if len(entries) != 2:
-            continue
-        (i, _), (j, _) = entries
-        difference = [a - b for a, b in zip(heights[i], heights[j])]
-        if any(dot(difference, fan.rays[r]) != 0 for r in key):
-            raise CertificateError(f"the function is not continuous across the wall {sorted(key)} of cones {i} and {j}")
-        q = min(fan.cone_rays[j] - key)
-        if not dot(difference, fan.rays[q]) > 0:
-            raise CertificateError(f"the function is not strictly concave across the wall {sorted(key)} of cones {i} and {j}")
-    problem = _normal_fan_mismatch(fan, support, heights, exhaustive)
+    problem = _local_problem(fan, heights) or (_facets_mismatch(fan, support, heights) if exhaustive else None)
     if problem is not None:
         raise CertificateError(problem)
-    return "polytopal: heights checked (continuous, strictly concave at every wall) and the normal fan of the polyhedron equals the fan"
+    return "polytopal: heights checked (continuous, strictly concave at every wall), so the normal fan of the polyhedron is the fan"
 
 
 def _ray_relation(fan: Fan, pairs: Any, what: str) -> dict[int, Any]:
@@ -388,6 +513,23 @@ def _check_farkas(fan: Fan, data: dict[str, Any]) -> str:
             combined[r] = combined.get(r, 0) + y * c
     if not positive:
         raise CertificateError("all wall multipliers are zero")
+    if "cone_relations" in data:
+        for entry in data["cone_relations"]:
+            try:
+                k = int(entry["cone"])
+                z = parse_rational(entry["multiplier"])
+            except (KeyError, TypeError, ValueError):
+                raise CertificateError("cannot read a cone relation of the certificate") from None
+            if not 0 <= k < len(fan.cone_rays):
+                raise CertificateError(f"a cone relation names the cone {k}, which does not exist")
+            rel = _ray_relation(fan, entry["relation"], f"cone {k}")
+            if not set(rel) <= fan.cone_rays[k]:
+                raise CertificateError(f"the relation of cone {k} names rays that are not in the cone")
+            for r, c in rel.items():
+                combined[r] = combined.get(r, 0) + z * c
+        if any(combined.values()):
+            raise CertificateError("the combination of the wall and cone relations does not vanish")
+        return "not polytopal: Farkas certificate checked"
     for b in piecewise_linear_basis(fan):
         if sum((c * b[r] for r, c in combined.items()), get_backend().zero) != 0:
             raise CertificateError("the combination of the wall relations does not vanish on every piecewise linear function")
