@@ -242,18 +242,80 @@ def _reconstructed(floats: list[float], bound: Optional[int]) -> list[Fraction]:
     return [Fraction(x) if bound is None else Fraction(x).limit_denominator(bound) for x in floats]
 
 
+PRIME = 2**61 - 1  # for the rank profile of the cone relations (a wrong guess only fails the exact check)
+
+
+def _rank_profile(rows: list[tuple[tuple[int, int], ...]]) -> tuple[list[int], list[int]]:
+    """Independent rows and pivot columns of sparse integer rows, by elimination modulo
+    :data:`PRIME` (generically the rational rank profile; untrusted, the caller checks)."""
+    pivots: dict[int, dict[int, int]] = {}
+    chosen = []
+    for i, row in enumerate(rows):
+        current = {c: v % PRIME for c, v in row if v % PRIME}
+        while current:
+            lead = min(current)
+            pivot = pivots.get(lead)
+            if pivot is None:
+                inverse = pow(current[lead], -1, PRIME)
+                pivots[lead] = {c: v * inverse % PRIME for c, v in current.items()}
+                chosen.append(i)
+                break
+            factor = current[lead]
+            for c, v in pivot.items():
+                value = (current.get(c, 0) - factor * v) % PRIME
+                if value:
+                    current[c] = value
+                else:
+                    current.pop(c, None)
+    return chosen, sorted(pivots)
+
+
+def _projected(values: list[Any], relations: list[tuple[int, tuple[tuple[int, int], ...]]]) -> list[Any]:
+    """Heights that satisfy every cone relation exactly, near ``values``: the values at the
+    rays that are not pivots of the relations are kept, those at the pivots solved for exactly
+    (one square system, FLINT's Dixon solver)."""
+    rows = [rel for _, rel in relations]
+    if not rows:
+        return values
+    independent, pivot_rays = _rank_profile(rows)
+    position = {r: k for k, r in enumerate(pivot_rays)}
+    square = [[0] * len(pivot_rays) for _ in independent]
+    rhs = []
+    for line, i in zip(square, independent):
+        total = flint.fmpq(0)
+        for r, c in rows[i]:
+            if r in position:
+                line[position[r]] = c
+            else:
+                total -= c * values[r]
+        rhs.append([total])
+    try:
+        solution = flint.fmpq_mat(square).solve(flint.fmpq_mat(rhs), algorithm="dixon")
+    except ZeroDivisionError:  # the rank profile modulo the prime was not the rational one
+        return values
+    projected = list(values)
+    for r, k in position.items():
+        projected[r] = solution[k, 0]
+    return projected
+
+
 def _proposed(fan: Fan, hull: Cone, report: Report, walls: list[Wall], relations: list, phase: PhaseProgress) -> Optional[Polytopality]:
-    """The proposer's heights or Farkas multipliers, made exact and checked; None if they do not survive."""
+    """The proposer's heights or Farkas multipliers, made exact and checked; None if they do
+    not survive.  The proposer works in the variables ``g_r = h_r / m_r``, m_r the largest
+    entry of the ray (rays of surface fans can have entries of thousands of bits)."""
     rows = [w.relation for w in walls]
     cone_rows = [rel for _, rel in relations]
+    scales = [max(abs(x) for x in ray) for ray in fan.rays]
     phase("solve", 0, 1)
-    bend, floats = float_lp.propose_heights(len(fan.rays), rows, cone_rows)
+    bend, floats = float_lp.propose_heights(len(fan.rays), rows, cone_rows, scales)
     phase("solve", 1, 1)
     if bend is None or floats is None:
         return None
     if bend > BEND:
         for bound in DENOMINATORS:
-            values = [flint.fmpq(f.numerator, f.denominator) for f in _reconstructed(floats, bound)]
+            values = [flint.fmpq(f.numerator * m, f.denominator) for f, m in zip(_reconstructed(floats, bound), scales)]
+            if not _admissible(values, walls, relations):
+                values = _projected(values, relations)
             if not _admissible(values, walls, relations):
                 continue
             phase("check", 0, len(fan))
@@ -262,13 +324,13 @@ def _proposed(fan: Fan, hull: Cone, report: Report, walls: list[Wall], relations
                 phase("check", len(fan), len(fan))
                 return Polytopality(fan, POLYTOPAL, report, hull, heights, _polyhedron_data(fan, hull, heights), method="floating-point LP, made exact and checked")
         return None
-    multipliers = float_lp.propose_farkas(len(fan.rays), rows, cone_rows)
+    multipliers = float_lp.propose_farkas(len(fan.rays), rows, cone_rows, scales)
     if multipliers is None:
         return None
-    y, z = multipliers
+    wall_scales, cone_scales = float_lp.row_scales(rows, scales), float_lp.row_scales(cone_rows, scales)
     for bound in DENOMINATORS:
-        wall_y = [max(f, Fraction(0)) for f in _reconstructed(y, bound)]
-        cone_z = _reconstructed(z, bound)
+        wall_y = [max(f, Fraction(0)) / s for f, s in zip(_reconstructed(multipliers[0], bound), wall_scales)]
+        cone_z = [f / s for f, s in zip(_reconstructed(multipliers[1], bound), cone_scales)]
         if not any(wall_y):
             continue
         combined: dict[int, Fraction] = {}
