@@ -271,6 +271,19 @@ class Fan:
             maximal = [c for c in found if not any(c != d and d.contains(c) for d in found)]
         return Fan.from_cones(maximal)
 
+    def product(self, other: "Fan") -> "Fan":
+        """The product fan in R^(m+n): the cones C x D.  Its rays are this fan's rays (then
+        zeros) followed by ``other``'s (after zeros), so ray ``i`` of ``other`` is ray
+        ``len(self.rays) + i``; maximal cones in the order (C, D), C slowest.  A product of fans
+        with convex supports is polytopal iff both factors are (a polyhedron P x Q, and back:
+        the heights restricted to a slice)."""
+        m, n = self.ambient_dim, other.ambient_dim
+        rays = [*_padded(self.rays, 0, n), *_padded(other.rays, m, 0)]
+        lineality = [*_padded(self.lineality, 0, n), *_padded(other.lineality, m, 0)]
+        shift = len(self.rays)
+        cones = [[*sorted(c), *(shift + r for r in sorted(d))] for c in self.cone_rays for d in other.cone_rays]
+        return Fan(rays, cones, lineality, ambient_dim=m + n)
+
     # -- identity -------------------------------------------------------------------------
 
     @cached_property
@@ -302,3 +315,8 @@ def _separated(a: Cone, b: Cone) -> bool:
             if all(sum(x * y for x, y in zip(normal, r)) <= 0 for r in second.rays):
                 return True
     return False
+
+
+def _padded(vectors: Sequence[IntVector], before: int, after: int) -> list[IntVector]:
+    """The vectors with ``before`` zeros in front and ``after`` zeros behind."""
+    return [(0,) * before + tuple(v) + (0,) * after for v in vectors]
