@@ -4,7 +4,6 @@ The spec file is a JSON object::
 
     {
       "jobs": 2,
-      "polytopality_max_cones": 100,
       "surfaces": [
         {"genus": 0, "punctures": [3, 4, 5], "decoration": "standard"},
         {"genus": 0, "punctures": 4, "decoration": "random", "seeds": [1, 2, 3]},
@@ -30,11 +29,11 @@ Each entry of ``surfaces`` gives one or more surfaces (one row each):
     the row's label.
 
 ``jobs`` (default 1; ``--jobs`` overrides): surfaces are computed in that many worker
-processes, each surface serially.  ``polytopality_max_cones`` (default 100): the exact
-polytopality test (:mod:`hyperfan.polyhedra.polytopal`, an exact LP over all walls) is run, and
-its certificate checked independently, for fans with at most that many maximal cones; the
-column says ``skipped`` for larger ones (the 5-punctured sphere's 286 cones take about two
-minutes).
+processes, each surface serially.  Every fan's polytopality is decided
+(:mod:`hyperfan.polyhedra.polytopal`: the floating-point proposer, made exact, or the exact
+LP) and its certificate checked independently.  ``polytopality_max_cones`` (optional, no
+limit by default) skips the test above that many maximal cones (the column then says
+``skipped``).
 
 Columns of a row: genus, punctures, decoration; maximal cones; rays; f-vector; interior facets
 needing several flips (more than one edge weakly Delaunay on them); facets whose flips do not
@@ -158,7 +157,7 @@ def surfaces_of(spec: dict[str, Any]) -> list[tuple[str, str, DecoratedTriangula
     return result
 
 
-def census_row(name: str, decoration: str, surface: DecoratedTriangulation, polytopality_max_cones: int = 100) -> CensusRow:
+def census_row(name: str, decoration: str, surface: DecoratedTriangulation, polytopality_max_cones: Optional[int] = None) -> CensusRow:
     """One row of the census (see the module docstring)."""
     from .parallel import run_reverse_search
 
@@ -174,7 +173,7 @@ def census_row(name: str, decoration: str, surface: DecoratedTriangulation, poly
             met.setdefault(fingerprint, dim)
     empty = sum(1 for d in met.values() if d == 0)
     polytopal = "skipped"
-    if len(fan.maximal_cones) <= polytopality_max_cones:
+    if polytopality_max_cones is None or len(fan.maximal_cones) <= polytopality_max_cones:
         polytopal = _polytopality(fan)
     return CensusRow(
         name,
@@ -208,7 +207,7 @@ def _polytopality(fan) -> str:
     return f"unchecked: {verdict}"
 
 
-def _row_task(payload: tuple[str, str, dict[str, Any], int]) -> dict[str, Any]:
+def _row_task(payload: tuple[str, str, dict[str, Any], Optional[int]]) -> dict[str, Any]:
     name, decoration, data, limit = payload
     return asdict(census_row(name, decoration, from_data(data), limit))
 
@@ -218,7 +217,7 @@ def run_census(spec: dict[str, Any], jobs: Optional[int] = None, progress=None) 
     jobs = int(jobs or spec.get("jobs", 1))
     if jobs < 1:
         raise InputError(f"jobs must be at least 1, got {jobs}")
-    limit = int(spec.get("polytopality_max_cones", 100))
+    limit = None if spec.get("polytopality_max_cones") is None else int(spec["polytopality_max_cones"])
     payloads = [(name, decoration, to_data(s), limit) for name, decoration, s in surfaces_of(spec)]
     if jobs == 1 or len(payloads) == 1:
         rows = []
