@@ -3,13 +3,21 @@
 Run from the repository root::
 
     python3 benchmarks/bench_polyhedra.py [--repeats 3] [--polymake-timeout 120] [--quick]
+        [--exact-timeout 600] [--big DIR] [--only NAME,...]
 
 What it measures: whole processes (start-up included), the median of ``--repeats`` runs, on
 the same files: surface fans of the fan issue (``hyperfan fan`` on the examples: 47, 286
-and 1494 maximal cones, support the orthant) and planar secondary fans from gfan
-(``gfan _secondaryfan``: grid 3x3 and the 9-gon, 387 and 429 cones, complete with a
-3-dimensional lineality space).  hyperfan: ``hyperfan verify FAN`` and ``hyperfan polytopal
-FAN``.  polymake 4.6: ``check_fan(RAYS, MAXIMAL_CONES)`` and ``PSEUDO_REGULAR`` (orthant fans)
+and 1494 maximal cones, support the orthant), random surfaces with random lengths (the
+polytopality issue's: a five-punctured sphere, a four-punctured torus, a thrice-punctured
+torus with 20-digit lengths) and planar secondary fans from gfan (``gfan _secondaryfan``: grid
+3x3 and the 9-gon, 387 and 429 cones, complete with a 3-dimensional lineality space); with
+``--big DIR``, also the fan files ``DIR/sphere6_generic.json``, ``DIR/sphere7.json`` and
+``DIR/sphere8.jsonl`` where they exist (``hyperfan fan`` on ``bench_scale.py``'s surfaces;
+``sphere8`` takes minutes and ~4 GiB, so it is made once, outside).  hyperfan: ``hyperfan
+verify FAN``, ``hyperfan polytopal FAN --certificate C`` (the floating-point proposer, made
+exact and checked), ``hyperfan polytopal FAN --check C``, and the previous method, the exact
+LP alone (``polytopality(fan, method="exact")``, size guard lifted), with ``--exact-timeout``,
+as a ratio in the same run.  polymake 4.6: ``check_fan(RAYS, MAXIMAL_CONES)`` and ``PSEUDO_REGULAR`` (orthant fans)
 or ``REGULAR`` (complete fans) on our polymake file, each in its own ``polymake --script``
 process.  A polymake run that exceeds ``--polymake-timeout`` is recorded as a lower bound, one
 that fails (polymake's ``std::bad_alloc`` on the 1494-cone fan) with its error; neither is
@@ -24,6 +32,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import platform
 import statistics
 import subprocess
@@ -35,42 +44,80 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from hyperfan.polyhedra.fan_formats import read_fan, write_fan  # noqa: E402
+from hyperfan.cli.polyhedra_commands import read_any_fan  # noqa: E402
+from hyperfan.polyhedra.fan_formats import write_fan  # noqa: E402
+
+# the previous method: the exact LP alone (with its size guard lifted), in its own process
+EXACT = (
+    "import sys; sys.path.insert(0, {root!r}); from hyperfan.cli.polyhedra_commands import read_any_fan; "
+    "from hyperfan.polyhedra import polytopal; polytopal.EXACT_LP_ENTRIES = 10**18; "
+    "print(polytopal.polytopality(read_any_fan({{path!r}}).fan, method='exact').reason)"
+).format(root=str(ROOT))
 
 PEERS = ROOT.parent / "shared" / "peers" / "planar"
 
 
-def timed(command: list[str], timeout: float) -> tuple[float, int | None, str, str]:
+def timed(command: list[str], timeout: float) -> tuple[float, int | None, str, str, float]:
+    """Wall seconds, exit status (None on timeout), output, errors and peak memory (MiB, from
+    ``wait4``, as ``/usr/bin/time -v`` reports it) of one process."""
     started = time.perf_counter()
-    try:
-        done = subprocess.run(command, capture_output=True, text=True, timeout=timeout)
-    except subprocess.TimeoutExpired:
-        return timeout, None, "", ""
-    return time.perf_counter() - started, done.returncode, done.stdout, done.stderr
+    with tempfile.TemporaryFile("w+") as out, tempfile.TemporaryFile("w+") as err:
+        process = subprocess.Popen(command, stdout=out, stderr=err, text=True, cwd=ROOT)
+        while True:
+            pid, status, usage = os.wait4(process.pid, os.WNOHANG)
+            if pid:
+                break
+            if time.perf_counter() - started > timeout:
+                process.kill()
+                os.wait4(process.pid, 0)
+                return timeout, None, "", "", 0.0
+            time.sleep(0.02)
+        seconds = time.perf_counter() - started
+        out.seek(0)
+        err.seek(0)
+        return seconds, os.waitstatus_to_exitcode(status), out.read(), err.read(), usage.ru_maxrss / 1024
 
 
 def median_of(command: list[str], repeats: int, timeout: float, failing: int = 2) -> dict:
     """Median wall time of ``repeats`` runs; a timeout or a failure (exit status ``failing``
     or more, e.g. polymake's std::bad_alloc) is recorded once and not repeated."""
-    times, status, out = [], None, ""
+    times, status, out, memory = [], None, "", 0.0
     for _ in range(repeats):
-        seconds, status, out, err = timed(command, timeout)
+        seconds, status, out, err, peak = timed(command, timeout)
+        memory = max(memory, peak)
         if status is None:
             return {"seconds": None, "at_least": timeout, "runs": 1}
         if status >= failing or (command[0] == "polymake" and status != 0):
             lines = [line for line in err.strip().splitlines() if "ERROR" in line or "WARNING" in line] or err.strip().splitlines()[-1:]
             return {"seconds": None, "failed_after": round(seconds, 3), "exit": status, "error": lines[-2:], "runs": 1}
         times.append(seconds)
-    return {"seconds": round(statistics.median(times), 3), "runs": repeats, "exit": status, "output": out.strip().splitlines()[-1:]}
+    return {"seconds": round(statistics.median(times), 3), "peak_mib": round(memory, 1), "runs": repeats, "exit": status, "output": out.strip().splitlines()[-1:]}
 
 
-def make_fans(work: Path, quick: bool) -> dict[str, tuple[Path, str]]:
+RANDOM = {  # name: (genus, punctures, seed, largest numerator and denominator of the lengths)
+    "sphere5_random": (0, 5, 2, 9, 4),
+    "torus4_random": (1, 4, 3, 9, 4),
+    "torus3_20digits": (1, 3, 1, 10**20, 10**20),
+}
+BIG = ["sphere6_generic.json", "sphere7.json", "sphere8.jsonl"]
+
+
+def make_fans(work: Path, quick: bool, big: Path | None) -> dict[str, tuple[Path, str]]:
+    from hyperfan.surface import library
+    from hyperfan.surface.formats import write_surface
+
     fans: dict[str, tuple[Path, str]] = {}
-    surfaces = ["tetrahedron", "sphere5"] + ([] if quick else ["sphere6"])
-    for name in surfaces:
+    surfaces = {name: ROOT / "examples" / f"{name}.json" for name in ["tetrahedron", "sphere5"] + ([] if quick else ["sphere6"])}
+    for name, (genus, punctures, seed, numerator, denominator) in ([] if quick else RANDOM.items()):
+        surfaces[name] = work / f"{name}.surface.json"
+        write_surface(library.random_surface(genus, punctures, seed=seed, max_numerator=numerator, max_denominator=denominator), surfaces[name])
+    for name, surface in surfaces.items():
         path = work / f"{name}.json"
-        subprocess.run([sys.executable, "-m", "hyperfan", "fan", str(ROOT / "examples" / f"{name}.json"), "-o", str(path), "--quiet"], check=True, capture_output=True, cwd=ROOT)
+        subprocess.run([sys.executable, "-m", "hyperfan", "fan", str(surface), "-o", str(path), "--quiet"], check=True, capture_output=True, cwd=ROOT)
         fans[name] = (path, "orthant")
+    for file in BIG if big else []:
+        if (big / file).exists():
+            fans[file.split(".")[0]] = (big / file, "orthant")
     for name in ["grid3x3"] + ([] if quick else ["ngon9"]):
         points = [line.split() for line in (PEERS / f"{name}.points").read_text().splitlines() if line.strip()]
         text = "{" + ",".join(f"(1,{x},{y})" for x, y in points) + "}"
@@ -97,20 +144,34 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--polymake-timeout", type=float, default=120.0)
     parser.add_argument("--quick", action="store_true", help="small fans only")
+    parser.add_argument("--exact-timeout", type=float, default=600.0, help="time limit of the previous method (the exact LP)")
+    parser.add_argument("--big", type=Path, help="a directory with sphere6_generic.json, sphere7.json, sphere8.jsonl (see above)")
+    parser.add_argument("--only", help="comma-separated fan names")
     parser.add_argument("--output", default=str(ROOT / "benchmarks" / "results" / "polyhedra.json"))
     args = parser.parse_args()
+    only = set(args.only.split(",")) if args.only else None
     results = []
     with tempfile.TemporaryDirectory(prefix="bench_polyhedra_") as tmp:
         work = Path(tmp)
-        for name, (path, support) in make_fans(work, args.quick).items():
-            fan = read_fan(path).fan
+        for name, (path, support) in make_fans(work, args.quick, args.big).items():
+            if only and name not in only:
+                continue
+            fan = read_any_fan(str(path)).fan
             poly = work / f"{name}.poly"
             write_fan(fan, poly, "polymake")
             row = {"fan": name, "maximal_cones": len(fan), "rays": len(fan.rays), "ambient_dim": fan.ambient_dim,
                    "lineality_dim": fan.lineality_dim, "support": support}
             hyperfan = [sys.executable, "-m", "hyperfan"]
             row["hyperfan_verify"] = median_of([*hyperfan, "verify", str(path), "--support", support], args.repeats, 3600)
-            row["hyperfan_polytopal"] = median_of([*hyperfan, "polytopal", str(path)], args.repeats, 3600)
+            certificate = work / f"{name}.certificate.json"
+            row["hyperfan_polytopal"] = median_of([*hyperfan, "polytopal", str(path), "--certificate", str(certificate)], args.repeats, 3600)
+            row["hyperfan_polytopal_check"] = median_of([*hyperfan, "polytopal", str(path), "--check", str(certificate)], args.repeats, 3600)
+            row["previous_exact_lp"] = median_of([sys.executable, "-c", EXACT.format(path=str(path))], 1, args.exact_timeout)
+            previous, new = row["previous_exact_lp"], row["hyperfan_polytopal"]["seconds"]
+            if previous["seconds"] is not None and new:
+                row["ratio_previous_over_new"] = f"{previous['seconds'] / new:.1f}"
+            elif "at_least" in previous and new:
+                row["ratio_previous_over_new"] = f">={previous['at_least'] / new:.1f} (did not finish in {previous['at_least']:.0f} s)"
             regular = "PSEUDO_REGULAR" if support == "orthant" else "REGULAR"
             for what in ("check_fan", regular):
                 command = ["polymake", "--script", str(polymake_script(work, poly, what))]
