@@ -14,15 +14,21 @@ its rays gives ``sum l_r h_r = 0`` (phi is linear there).  For every interior wa
 C and C', a relation ``R`` among the rays of F and one ray p of C and q of C' off F, with
 ``R_q > 0``, gives ``R . h <= -t``: indeed on C, ``sum_F R_r h_r = <v_C, sum_F R_r r> =
 -R_p h_p - R_q <v_C, q>``, so ``R . h = R_q (<v_C', q> - <v_C, q>)``, negative exactly when
-phi bends the right way at F.  Maximise t <= 1 exactly (cdd's GMP simplex).
+phi bends the right way at F.  Maximise t <= 1.  First untrusted, in floating point
+(:mod:`.float_lp`, HiGHS), the heights then made exact (rational reconstruction, an exact
+solve for the cone relations) and checked exactly; if they do not survive, exactly (cdd's
+GMP simplex over a basis of the piecewise linear functions), within a size bound.
 
 * t > 0: the heights give v_C (solve ``<v_C, r> = h_r``); the certificate is the v_C and the
-  polyhedron ``conv(v_C) + S^dual``, whose normal fan is computed (cdd, exactly) and compared
-  with the fan: the inner facet normals through v_C must be exactly the rays of C.
+  polyhedron ``conv(v_C) + S^dual``.
 * t = 0: a Farkas certificate: multipliers y_F >= 0 (not all zero) on the wall relations and
   z on the cone relations with ``sum y_F R_F + sum z E = 0``.  Any admissible h would give
   ``0 > sum y_F R_F . h = -sum z E . h = 0``.  :func:`check_certificate` verifies it
-  from the fan alone, without the LP.
+  from the fan alone, without the LP (linear in the certificate when it lists the z).
+
+The heights are checked by the local criterion of :func:`_local_problem` (continuity and
+strict concavity at every interior wall), which for a valid fan with convex support is
+equivalent to the normal fan of the polyhedron being the fan: linear in the fan.
 
 A fan whose support is not convex is not a normal fan; the result says so, with a witness
 (a point of the convex hull of the support that no cone covers).
