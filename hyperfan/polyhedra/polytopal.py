@@ -227,12 +227,35 @@ def polytopality(fan: Fan, progress: Optional[PhaseProgress] = None, method: str
             if method == "float":
                 raise InputError("the method 'float' needs SciPy: pip install 'hyperfan[lp]'")
         else:
+            _fits("the floating-point LP", PROPOSER_BYTES * sum(len(rel) + 1 for rel in [*(w.relation for w in walls), *(r for _, r in relations)]))
             found = _proposed(fan, hull, report, walls, relations, phase)
             if found is not None:
                 return found
             if method == "float":
                 raise InternalError("the floating-point proposal did not survive the exact check")
     return _exact(fan, hull, report, walls, relations, phase)
+
+
+PROPOSER_BYTES = 400  # memory of the proposer per nonzero of its matrix (HiGHS, NumPy and the Python rows), generously
+
+
+def _available_memory() -> Optional[int]:
+    """Bytes of memory available now (Linux's MemAvailable), None where unknown."""
+    try:
+        with open("/proc/meminfo") as meminfo:
+            for line in meminfo:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        return None
+    return None
+
+
+def _fits(what: str, needed: float) -> None:
+    """Raise :class:`WorkTooLargeError` (before starting) if ``needed`` bytes are not available."""
+    available = _available_memory()
+    if available is not None and needed > available:
+        raise WorkTooLargeError(f"{what} would need about {needed / 2**30:.1f} GiB of memory, {available / 2**30:.1f} GiB are available; not started")
 
 
 def _admissible(values: list[Any], walls: list[Wall], relations: list[tuple[int, tuple[tuple[int, int], ...]]]) -> bool:
@@ -368,6 +391,8 @@ def _exact(fan: Fan, hull: Cone, report: Report, walls: list[Wall], relations: l
             + ("The floating-point proposer (SciPy) did not give a certificate that survives the exact check."
                if float_lp.available() else "Install SciPy (pip install 'hyperfan[lp]') for the floating-point proposer.")
         )
+    bits = max((abs(x).bit_length() for r in fan.rays for x in r), default=1)
+    _fits("the exact polytopality LP", entries * (48 + fan.ambient_dim * bits // 4))
     phase("solve", 0, 1)
     basis = piecewise_linear_basis(fan, gauge=True)
     n = len(fan.rays)

@@ -121,3 +121,21 @@ def test_random_surface_fans_get_checked_certificates_and_tampering_is_caught(su
             bent["heights"][k] = [str(Fraction(x) + (i + 1)) for i, x in enumerate(bent["heights"][k])]
             with pytest.raises(CertificateError):
                 check_certificate(fan, bent)
+
+
+def test_work_that_does_not_fit_in_memory_is_refused_before_it_starts(monkeypatch):
+    monkeypatch.setattr(polytopal, "_available_memory", lambda: 1000)
+    for method in ("float", "exact"):
+        with pytest.raises(WorkTooLargeError, match="GiB of memory"):
+            polytopality(mother(0), method=method)
+
+
+def test_the_command_line_exits_2_when_the_work_does_not_fit(tmp_path, monkeypatch, capsys):
+    from hyperfan.cli.main import main
+    from hyperfan.polyhedra.fan_formats import write_fan
+
+    path = tmp_path / "mother.json"
+    write_fan(mother(0), path, "hyperfan")
+    monkeypatch.setattr(polytopal, "_available_memory", lambda: 1000)
+    assert main(["polytopal", str(path)]) == 2
+    assert "would need" in capsys.readouterr().err
