@@ -271,6 +271,7 @@ def _reconstructed(floats: list[float], bound: Optional[int]) -> list[Fraction]:
     return [Fraction(x) if bound is None else Fraction(x).limit_denominator(bound) for x in floats]
 
 
+PROJECTION_RAYS = 1500  # the exact solve is dense (Dixon): beyond this many rays in cone relations it is not tried
 PRIME = 2**61 - 1  # for the rank profile of the cone relations (a wrong guess only fails the exact check)
 
 
@@ -304,7 +305,7 @@ def _projected(values: list[Any], relations: list[tuple[int, tuple[tuple[int, in
     rays that are not pivots of the relations are kept, those at the pivots solved for exactly
     (one square system, FLINT's Dixon solver)."""
     rows = [rel for _, rel in relations]
-    if not rows:
+    if not rows or len({r for row in rows for r, _ in row}) > PROJECTION_RAYS:
         return values
     independent, pivot_rays = _rank_profile(rows)
     position = {r: k for k, r in enumerate(pivot_rays)}
