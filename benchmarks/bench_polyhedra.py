@@ -54,7 +54,7 @@ EXACT = (
     "print(polytopal.polytopality(read_any_fan({{path!r}}).fan, method='exact').reason)"
 ).format(root=str(ROOT))
 
-PEERS = ROOT.parent / "shared" / "peers" / "planar"
+PEERS = ROOT / "tests" / "data" / "planar"
 
 
 def timed(command: list[str], timeout: float) -> tuple[float, int | None, str, str, float]:

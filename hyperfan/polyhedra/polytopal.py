@@ -1,6 +1,6 @@
 """Polytopality: is a fan the inner normal fan of a polyhedron?  Exact, with certificates.
 
-Conventions (``shared/docs/mathematics.md``): inner normal fans; the cone of a vertex v of P
+Conventions (``docs/mathematics.md``): inner normal fans; the cone of a vertex v of P
 is the set of w whose minimum over P is attained at v.  A fan with convex support S is such a
 normal fan iff there is a continuous function phi, linear on each maximal cone
 (``phi(w) = <v_C, w>`` on C), concave, and strictly so across every interior wall: for
@@ -47,13 +47,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Any, Callable, Optional
+from typing import Any, Optional
 
 import flint
 
 from ..errors import CertificateError, InputError, InternalError
 from ..numbers import dot, format_rational, get_backend, parse_rational, primitive_integer_vector
 from ..numbers.linalg import canonical_basis, kernel, products, project_orthogonally, rank, solve
+from ..progress import ProgressCallback, no_progress
 from . import cdd_adapter, float_lp
 from .cone import Cone
 from .fan import Fan
@@ -61,7 +62,7 @@ from .verify import Report, verify
 
 IntVector = tuple[int, ...]
 
-__all__ = ["Polytopality", "polytopality", "check_certificate", "CERTIFICATE_FORMAT", "PhaseProgress", "WorkTooLargeError"]
+__all__ = ["Polytopality", "polytopality", "check_certificate", "CERTIFICATE_FORMAT", "POLYTOPALITY_STEPS", "WorkTooLargeError"]
 
 CERTIFICATE_FORMAT = "hyperfan-polytopality/1"
 POLYTOPAL = "polytopal"
@@ -187,10 +188,8 @@ def piecewise_linear_basis(fan: Fan, gauge: bool = False) -> tuple[tuple[int, ..
     return kernel(rows, n) if rows else kernel([], n)
 
 
-PhaseProgress = Callable[[str, int, int], None]
-"""``progress(phase, done, total)``, phase one of :data:`PHASES` (the command line adds
-``"reading"`` before them)."""
-PHASES = ("walls", "solve", "check")
+POLYTOPALITY_STEPS = 4  # for progress reports: the steps of POLYTOPALITY_PHASES
+POLYTOPALITY_PHASES = ("walls", "solve", "check", "answer")  # progress(k, 4): the first k are done
 METHODS = ("auto", "float", "exact")
 BEND = 1e-9  # the smallest normalised bend the proposer must reach before its heights are tried
 DENOMINATORS = (10**6, 10**12, None)  # rational reconstruction bounds, None: the floats themselves
@@ -198,21 +197,28 @@ EXACT_LP_ENTRIES = 4_000_000  # walls x piecewise linear functions: beyond this 
 
 
 class WorkTooLargeError(InputError):
-    """The exact LP would not fit: raised before it starts, with what it would need."""
+    """The work would not fit: raised before it starts, with what it would need."""
 
 
-def polytopality(fan: Fan, progress: Optional[PhaseProgress] = None, method: str = "auto") -> Polytopality:
-    """Decide exactly whether ``fan`` is the inner normal fan of a polyhedron.
+def polytopality(fan: Fan, progress: ProgressCallback | None = None, method: str = "auto") -> Polytopality:
+    """Decide exactly whether ``fan`` is the inner normal fan of a polyhedron;
+    ``progress(k, POLYTOPALITY_STEPS)`` when the first k of :data:`POLYTOPALITY_PHASES`
+    (verifier and walls, the solve, the exact check, the answer) are done.
 
     ``method``: ``"auto"`` (the floating-point proposer of :mod:`.float_lp`, its answer made
-    exact and checked; the exact LP if it does not survive or SciPy is missing), ``"float"``
+    exact and checked; the exact LP if it does not survive or ``highspy`` is missing), ``"float"``
     (the proposer only), ``"exact"`` (the exact LP only).  Whatever the method, what is
     returned has been checked exactly by the local criterion of :func:`check_certificate`.
     """
     if method not in METHODS:
         raise InputError(f"unknown polytopality method {method!r}: use one of {', '.join(METHODS)}")
-    phase = progress or (lambda _phase, _done, _total: None)
-    phase("walls", 0, len(fan))
+    step = progress or no_progress
+    result = _decide(fan, step, method)
+    step(POLYTOPALITY_STEPS, POLYTOPALITY_STEPS)
+    return result
+
+
+def _decide(fan: Fan, step: ProgressCallback, method: str) -> Polytopality:
     hull = fan.convex_hull()
     report = verify(fan, support=hull)
     if not report.is_valid:
@@ -221,19 +227,19 @@ def polytopality(fan: Fan, progress: Optional[PhaseProgress] = None, method: str
         return Polytopality(fan, NOT_A_FAN, report, hull)
     walls = walls_of(fan)
     relations = cone_relations(fan)
-    phase("walls", len(fan), len(fan))
+    step(1, POLYTOPALITY_STEPS)
     if method != "exact":
         if not float_lp.available():
             if method == "float":
-                raise InputError("the method 'float' needs SciPy: pip install 'hyperfan[lp]'")
+                raise InputError("the method 'float' needs highspy: pip install 'hyperfan[lp]'")
         else:
             _fits("the floating-point LP", PROPOSER_BYTES * sum(len(rel) + 1 for rel in [*(w.relation for w in walls), *(r for _, r in relations)]))
-            found = _proposed(fan, hull, report, walls, relations, phase)
+            found = _proposed(fan, hull, report, walls, relations, step)
             if found is not None:
                 return found
             if method == "float":
                 raise InternalError("the floating-point proposal did not survive the exact check")
-    return _exact(fan, hull, report, walls, relations, phase)
+    return _exact(fan, hull, report, walls, relations, step)
 
 
 PROPOSER_BYTES = 400  # memory of the proposer per nonzero of its matrix (HiGHS, NumPy and the Python rows), generously
@@ -329,16 +335,15 @@ def _projected(values: list[Any], relations: list[tuple[int, tuple[tuple[int, in
     return projected
 
 
-def _proposed(fan: Fan, hull: Cone, report: Report, walls: list[Wall], relations: list, phase: PhaseProgress) -> Optional[Polytopality]:
+def _proposed(fan: Fan, hull: Cone, report: Report, walls: list[Wall], relations: list, step: ProgressCallback) -> Optional[Polytopality]:
     """The proposer's heights or Farkas multipliers, made exact and checked; None if they do
     not survive.  The proposer works in the variables ``g_r = h_r / m_r``, m_r the largest
     entry of the ray (rays of surface fans can have entries of thousands of bits)."""
     rows = [w.relation for w in walls]
     cone_rows = [rel for _, rel in relations]
     scales = [max(abs(x) for x in ray) for ray in fan.rays]
-    phase("solve", 0, 1)
     bend, floats = float_lp.propose_heights(len(fan.rays), rows, cone_rows, scales)
-    phase("solve", 1, 1)
+    step(2, POLYTOPALITY_STEPS)
     if bend is None or floats is None:
         return None
     if bend > BEND:
@@ -348,10 +353,9 @@ def _proposed(fan: Fan, hull: Cone, report: Report, walls: list[Wall], relations
                 values = _projected(values, relations)
             if not _admissible(values, walls, relations):
                 continue
-            phase("check", 0, len(fan))
             heights = _heights(fan, hull, values)
             if _local_problem(fan, heights) is None:
-                phase("check", len(fan), len(fan))
+                step(3, POLYTOPALITY_STEPS)
                 return Polytopality(fan, POLYTOPAL, report, hull, heights, _polyhedron_data(fan, hull, heights), method="floating-point LP, made exact and checked")
         return None
     multipliers = float_lp.propose_farkas(len(fan.rays), rows, cone_rows, scales)
@@ -369,7 +373,7 @@ def _proposed(fan: Fan, hull: Cone, report: Report, walls: list[Wall], relations
                 for r, c in rel:
                     combined[r] = combined.get(r, 0) + multiplier * c
         if not any(combined.values()):
-            phase("check", 1, 1)
+            step(3, POLYTOPALITY_STEPS)
             return Polytopality(
                 fan, NOT_POLYTOPAL, report, hull,
                 wall_multipliers=tuple((w, m) for w, m in zip(walls, wall_y) if m),
@@ -379,7 +383,7 @@ def _proposed(fan: Fan, hull: Cone, report: Report, walls: list[Wall], relations
     return None
 
 
-def _exact(fan: Fan, hull: Cone, report: Report, walls: list[Wall], relations: list, phase: PhaseProgress) -> Polytopality:
+def _exact(fan: Fan, hull: Cone, report: Report, walls: list[Wall], relations: list, step: ProgressCallback) -> Polytopality:
     """The exact LP (cdd's GMP simplex) over a basis of the piecewise linear functions."""
     functions = max(len(fan.rays) - len(relations), fan.ambient_dim)
     entries = len(walls) * functions
@@ -394,7 +398,6 @@ def _exact(fan: Fan, hull: Cone, report: Report, walls: list[Wall], relations: l
         )
     bits = max((abs(x).bit_length() for r in fan.rays for x in r), default=1)
     _fits("the exact polytopality LP", entries * (48 + fan.ambient_dim * bits // 4))
-    phase("solve", 0, 1)
     basis = piecewise_linear_basis(fan, gauge=True)
     n = len(fan.rays)
     wall_rows = [[0] * n for _ in walls]
@@ -408,15 +411,14 @@ def _exact(fan: Fan, hull: Cone, report: Report, walls: list[Wall], relations: l
     status, value, point = cdd_adapter.linear_program(rows, [0] * (k + 1) + [1], maximize=True)
     if status != "optimal" or value is None or point is None:
         raise InternalError(f"the polytopality LP ended with status {status}")
-    phase("solve", 1, 1)
-    phase("check", 0, len(fan))
+    step(2, POLYTOPALITY_STEPS)
     if value > 0:
         values = [sum((point[j] * b[r] for j, b in enumerate(basis) if b[r]), get_backend().zero) for r in range(n)]
         heights = _heights(fan, hull, values)
         problem = _local_problem(fan, heights)
         if problem is not None:
             raise InternalError(f"the exact LP heights fail the check: {problem}")
-        phase("check", len(fan), len(fan))
+        step(3, POLYTOPALITY_STEPS)
         return Polytopality(fan, POLYTOPAL, report, hull, heights, _polyhedron_data(fan, hull, heights), method="exact LP")
     return Polytopality(fan, NOT_POLYTOPAL, report, hull, wall_multipliers=_farkas(walls, jumps, k), method="exact LP")
 

@@ -101,10 +101,10 @@ def test_the_exact_lp_is_refused_beyond_its_size_bound(monkeypatch):
         polytopality(mother(0), method="exact")
 
 
-def test_phases_are_reported_through_progress():
+def test_the_steps_are_reported_through_progress():
     seen = []
-    polytopality(mother(Fraction(1, 2)), progress=lambda phase, done, total: seen.append(phase))
-    assert [p for i, p in enumerate(seen) if i == 0 or seen[i - 1] != p] == ["walls", "solve", "check"]
+    polytopality(mother(Fraction(1, 2)), progress=lambda done, total: seen.append((done, total)))
+    assert seen == [(k, polytopal.POLYTOPALITY_STEPS) for k in range(1, 5)] and len(polytopal.POLYTOPALITY_PHASES) == 4
 
 
 @settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
