@@ -193,7 +193,7 @@ POLYTOPALITY_PHASES = ("walls", "solve", "check", "answer")  # progress(k, 4): t
 METHODS = ("auto", "float", "exact")
 BEND = 1e-9  # the smallest normalised bend the proposer must reach before its heights are tried
 DENOMINATORS = (10**6, 10**12, None)  # rational reconstruction bounds, None: the floats themselves
-EXACT_LP_ENTRIES = 4_000_000  # walls x piecewise linear functions: beyond this the exact LP is refused
+EXACT_LP_ENTRIES = 4_000_000  # (walls or cone relations) x rays: beyond this the exact LP is refused
 
 
 class WorkTooLargeError(InputError):
@@ -385,16 +385,17 @@ def _proposed(fan: Fan, hull: Cone, report: Report, walls: list[Wall], relations
 
 def _exact(fan: Fan, hull: Cone, report: Report, walls: list[Wall], relations: list, step: ProgressCallback) -> Polytopality:
     """The exact LP (cdd's GMP simplex) over a basis of the piecewise linear functions."""
-    functions = max(len(fan.rays) - len(relations), fan.ambient_dim)
-    entries = len(walls) * functions
+    functions = len(fan.rays)  # at most: the piecewise linear functions, from a kernel of (relations x rays)
+    entries = max(len(walls), len(relations)) * functions
     if entries > EXACT_LP_ENTRIES:
         bits = max((abs(x).bit_length() for r in fan.rays for x in r), default=1)
         gib = entries * (48 + fan.ambient_dim * bits // 4) / 2**30
         raise WorkTooLargeError(
-            f"the exact polytopality LP would have {len(walls)} rows and about {functions} columns "
+            f"the exact polytopality LP would have {len(walls)} rows and up to {functions} columns, after a kernel of "
+            f"{len(relations)} x {functions} "
             f"({entries:,} entries, about {gib:.1f} GiB, and time growing with it); not started. "
-            + ("The floating-point proposer (SciPy) did not give a certificate that survives the exact check."
-               if float_lp.available() else "Install SciPy (pip install 'hyperfan[lp]') for the floating-point proposer.")
+            + ("The floating-point proposer (highspy) did not give a certificate that survives the exact check."
+               if float_lp.available() else "Install highspy (pip install 'hyperfan[lp]') for the floating-point proposer.")
         )
     bits = max((abs(x).bit_length() for r in fan.rays for x in r), default=1)
     _fits("the exact polytopality LP", entries * (48 + fan.ambient_dim * bits // 4))
