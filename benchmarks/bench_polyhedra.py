@@ -44,14 +44,13 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from hyperfan.cli.polyhedra_commands import read_any_fan  # noqa: E402
-from hyperfan.polyhedra.fan_formats import write_fan  # noqa: E402
+from hyperfan.io import read_fan, write_fan  # noqa: E402
 
 # the previous method: the exact LP alone (with its size guard lifted), in its own process
 EXACT = (
-    "import sys; sys.path.insert(0, {root!r}); from hyperfan.cli.polyhedra_commands import read_any_fan; "
+    "import sys; sys.path.insert(0, {root!r}); from hyperfan.io import read_fan; "
     "from hyperfan.polyhedra import polytopal; polytopal.EXACT_LP_ENTRIES = 10**18; "
-    "print(polytopal.polytopality(read_any_fan({{path!r}}).fan, method='exact').reason)"
+    "print(polytopal.polytopality(read_fan({{path!r}}), method='exact').reason)"
 ).format(root=str(ROOT))
 
 PEERS = ROOT / "tests" / "data" / "planar"
@@ -156,7 +155,7 @@ def main() -> None:
         for name, (path, support) in make_fans(work, args.quick, args.big).items():
             if only and name not in only:
                 continue
-            fan = read_any_fan(str(path)).fan
+            fan = read_fan(path)
             poly = work / f"{name}.poly"
             write_fan(fan, poly, "polymake")
             row = {"fan": name, "maximal_cones": len(fan), "rays": len(fan.rays), "ambient_dim": fan.ambient_dim,

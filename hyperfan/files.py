@@ -1,4 +1,5 @@
-"""Writing a user's file: atomically, and with errors that name the user's file.
+"""Writing a user's file: the one atomic writer (:mod:`hyperfan.io.atomic`) under the name the
+command line uses.
 
 >>> import tempfile, os
 >>> folder = tempfile.mkdtemp()
@@ -14,36 +15,6 @@ hyperfan.errors.FormatError: cannot write .../no such folder/out.txt: No such fi
 
 from __future__ import annotations
 
-import os
-from contextlib import contextmanager
-from pathlib import Path
-from typing import IO, Iterator
-
-from .errors import FormatError
+from .io.atomic import atomic_writer as written
 
 __all__ = ["written"]
-
-
-@contextmanager
-def written(path: str | Path) -> Iterator[IO[str]]:
-    """A text handle whose contents replace ``path`` when the block ends without an error.
-
-    The text goes to ``path`` + ``.tmp`` first, renamed into place at the end, so that a
-    failed or interrupted write leaves the old file (if any) as it was; the temporary file is
-    removed on failure.  An :class:`OSError` becomes a :class:`~hyperfan.errors.FormatError`
-    that names ``path``, the user's file, never the temporary one.
-    """
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    try:
-        with tmp.open("w") as handle:
-            yield handle
-        tmp.replace(path)
-    except OSError as error:
-        raise FormatError(f"cannot write {path}: {error.strerror or error}") from None
-    finally:
-        if tmp.exists():
-            try:
-                os.unlink(tmp)
-            except OSError:
-                pass

@@ -8,7 +8,7 @@ import shlex
 
 from ..numbers import DEFAULT_BACKEND, available_backends
 from ..errors import FormatError, InternalError
-from ..secondary.fan_file import write_fan
+from ..io import write_fan
 from ..secondary.traversal import secondary_fan
 from .progress import add_quiet_argument
 from .fan_scale import add_scale_arguments, run_scale, uses_scale
@@ -23,7 +23,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "exactly, print a summary and optionally write the fan file (format hyperfan-fan/1).",
     )
     fan.add_argument("surface", help="surface file (hyperfan, half-edge or polymake JSON)")
-    fan.add_argument("-o", "--output", help="write the fan to this JSON file")
+    fan.add_argument("-o", "--output", help="write the fan to this file (a name ending in .jsonl: the streamed format)")
+    fan.add_argument(
+        "--format", choices=["hyperfan", "polymake", "gfan"], default=None,
+        help="format of the fan file (default hyperfan-fan/1, or the stream for .jsonl); polymake and gfan files "
+        "record the support, the positive orthant",
+    )
     fan.add_argument(
         "--check", action="store_true", help="cross every interior facet and check where it leads (slower self-test)"
     )
@@ -50,6 +55,14 @@ def check_writable(path: str | None) -> None:
         raise FormatError(f"cannot write {path}: the folder {folder} is not writable")
 
 
+def output_format(args: argparse.Namespace) -> str:
+    """The format ``-o`` writes: ``--format``, else the stream for a ``.jsonl`` name, else
+    hyperfan's JSON."""
+    if args.format is not None:
+        return args.format
+    return "jsonl" if args.output and args.output.endswith(".jsonl") else "hyperfan"
+
+
 def run_fan(args: argparse.Namespace) -> int:
     phases = args.phases
     check_writable(args.output)
@@ -72,7 +85,7 @@ def run_fan(args: argparse.Namespace) -> int:
     if args.output:
         command = shlex.join(["hyperfan", *args.argv])
         with phases.phase("writing", "cones") as progress:
-            write_fan(fan, args.output, command=command, progress=progress)
+            write_fan(fan, args.output, output_format(args), command=command, progress=progress)
         lines["written"] = args.output
     lines.update(phases.summary())
     print_summary(lines)

@@ -8,7 +8,7 @@ import argparse
 import shlex
 
 from ..errors import InputError
-from ..secondary.fan_file import write_fan
+from ..io import write_fan
 
 __all__ = ["add_scale_arguments", "uses_scale", "run_scale"]
 
@@ -79,28 +79,34 @@ def run_scale(surface, args: argparse.Namespace, phases) -> int:
     if args.check:
         raise InputError("--check is a self-test of the plain traversal; leave out the scale options")
     command = shlex.join(["hyperfan", *args.argv])
-    streamed = bool(args.output) and args.output.endswith(".jsonl")
+    streamed = bool(args.output) and args.output.endswith(".jsonl") and args.format is None
     if args.symmetry:
         return _run_symmetric(surface, args, command, streamed, phases)
     return _run_reverse_search(surface, args, command, streamed, phases)
 
 
-def _write(fan, output: str | None, command: str | None, streamed: bool, phases, root_point=()) -> None:
+def fan_root(fan) -> tuple[int, ...]:
+    from ..secondary.reverse_search import root_of
+
+    return root_of(fan.surface)[1]
+
+
+def _write(fan, output: str | None, command: str | None, streamed: bool, phases, root_point=(), fmt: str = "hyperfan") -> None:
     if not output:
         return
     with phases.phase("writing", "cones") as progress:
         if streamed:
-            from ..secondary.fan_stream import write_stream
-            from ..secondary.reverse_search import records_of_fan
+            from ..io.stream import write_stream
+            from ..secondary.records import records_of_fan
 
-            write_stream(output, fan.surface, tuple(root_point), records_of_fan(fan))
+            write_stream(output, fan.surface, tuple(root_point or fan_root(fan)), records_of_fan(fan))
         else:
-            write_fan(fan, output, command=command, progress=progress)
+            write_fan(fan, output, fmt, command=command, progress=progress)
     _print("written", output)
 
 
 def _run_reverse_search(surface, args: argparse.Namespace, command: str | None, streamed: bool, phases) -> int:
-    from ..secondary.fan_stream import stream_summary
+    from ..io.stream import stream_summary
     from ..secondary.parallel import peak_memory_mib, run_reverse_search
 
     stream = args.output if (streamed and args.checkpoint) else None
@@ -140,7 +146,7 @@ def _run_reverse_search(surface, args: argparse.Namespace, command: str | None, 
     workers = f" (largest worker {memory['largest child']} MiB)" if run.kind != "serial" else ""
     _print("peak memory", f"{memory['main']} MiB{workers}")
     if run.fan is not None:
-        _write(run.fan, args.output, command, streamed, phases, run.root_point)
+        _write(run.fan, args.output, command, streamed, phases, run.root_point, args.format or "hyperfan")
     elif args.output:
         _print("written", args.output)
     if args.checkpoint:
@@ -155,21 +161,21 @@ def _print_times(phases) -> None:
 
 
 def _run_symmetric(surface, args: argparse.Namespace, command: str | None, streamed: bool, phases) -> int:
-    from ..secondary.symmetry import symmetric_fan, write_orbits
+    from ..secondary.orbits import symmetric_fan
 
     with phases.phase("traversal", "orbits", open_ended=True) as progress:
-        result = symmetric_fan(surface, progress=progress)
+        fan = symmetric_fan(surface, progress=progress)
     with phases.phase("f-vector", "faces", open_ended=True) as progress:
-        result.fan.count_faces(progress)
-    for key, value in result.summary().items():
+        fan.count_faces(progress)
+    for key, value in fan.summary().items():
         if key != "time":
             _print(key, value)
     if args.output:
         if args.orbits:
             with phases.phase("writing"):
-                write_orbits(result, args.output, command=command)
+                write_fan(fan, args.output, "orbits", command=command)
             _print("written", args.output)
         else:
-            _write(result.fan, args.output, command, streamed, phases)
+            _write(fan, args.output, command, streamed, phases, (), args.format or "hyperfan")
     _print_times(phases)
     return 0

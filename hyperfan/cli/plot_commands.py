@@ -64,11 +64,12 @@ def _suffix(path: str, allowed: tuple[str, ...]) -> str:
 
 
 def run_plot(args: argparse.Namespace) -> int:
-    from ..plot.fan_geometry import FanData
+    from ..io import read_fan
+    from ..plot.fan_geometry import FanSection
 
     suffix = _suffix(args.output, STATIC_SUFFIXES + (".html",))
     with args.phases.phase("reading"):
-        data = FanData.read(args.fan)
+        data = FanSection(read_fan(args.fan))
     face: int | str = args.face
     if face != "all":
         try:

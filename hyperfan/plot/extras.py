@@ -50,3 +50,15 @@ def detached(figure: Any) -> Any:
     end of the cell, so that each picture appears once, and many pictures do not pile up."""
     pyplot().close(figure)
     return figure
+
+
+def save_figure(figure: object, path: object, dpi: int = 200) -> None:
+    """Write a matplotlib figure to ``path`` (png, svg or pdf, by the suffix) through the one
+    atomic writer (:mod:`hyperfan.io.atomic`)."""
+    from pathlib import Path
+
+    from ..io.atomic import atomic_writer
+
+    suffix = Path(str(path)).suffix.lstrip(".").lower() or "png"
+    with atomic_writer(path, binary=True) as handle:
+        figure.savefig(handle, format=suffix, dpi=dpi, bbox_inches="tight")  # type: ignore[attr-defined]

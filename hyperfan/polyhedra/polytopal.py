@@ -52,7 +52,7 @@ from typing import Any, Optional
 import flint
 
 from ..errors import CertificateError, InputError, InternalError
-from ..numbers import dot, format_rational, get_backend, parse_rational, primitive_integer_vector
+from ..numbers import dot, format_integer, format_rational, get_backend, parse_rational, primitive_integer_vector
 from ..numbers.linalg import canonical_basis, kernel, products, project_orthogonally, rank, solve
 from ..progress import ProgressCallback, no_progress
 from . import cdd_adapter, float_lp
@@ -497,7 +497,7 @@ def _polyhedron_data(fan: Fan, support: Cone, heights: tuple[tuple[Any, ...], ..
         for r in rays:
             if first[r] < 0:
                 first[r] = k
-    inequalities = [[format_rational(-dot(ray, heights[first[r]])), *(str(x) for x in ray)] for r, ray in enumerate(fan.rays)]
+    inequalities = [[format_rational(-dot(ray, heights[first[r]])), *map(format_integer, ray)] for r, ray in enumerate(fan.rays)]
     return {
         "vertices": [[format_rational(x) for x in v] for v in heights],
         "recession_rays": [list(a) for a in support.facets],

@@ -44,8 +44,10 @@ from ..errors import InputError
 from ..surface.formats import from_data, to_data
 from ..surface.triangulation import DecoratedTriangulation
 from .checkpoint import State, read_state, stream_path_of, write_state
-from .fan_stream import dump_line, fan_from_stream, header
-from .reverse_search import ConeRecord, assemble_fan, explore_task, root_of
+from ..io.stream import dump_line, fan_from_stream, header
+from .assembly import assemble_fan
+from .records import ConeRecord
+from .reverse_search import explore_task, root_of
 from .traversal import SurfaceFan
 from ..progress import ProgressCallback
 
@@ -180,6 +182,10 @@ def run_reverse_search(
     the checkpoint's).  ``budget``: cones per task (default adaptive).  ``assemble=False``
     leaves the fan in the stream (``checkpoint`` needed) instead of building a
     :class:`SurfaceFan` in memory.  ``inspect``: census data on intermediate triangulations.
+
+    Long because it is the one loop that owns the run's state (the pending subtrees, the
+    stream's length and the checkpoint's timing) for all three executors; the state is
+    consistent only between its steps, which is why they are not spread over functions.
     """
     if jobs < 1:
         raise InputError(f"jobs must be at least 1, got {jobs}")

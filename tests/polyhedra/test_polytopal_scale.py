@@ -11,7 +11,6 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from strategies import surfaces
 
-from conftest import as_fan
 from hyperfan.errors import CertificateError
 from hyperfan.polyhedra import polytopal
 from hyperfan.polyhedra.examples import mother_of_all_examples as mother
@@ -41,7 +40,7 @@ def test_product_fans_have_the_product_structure():
 
 
 def test_mother_of_all_examples_times_a_surface_fan_is_refused_with_a_checked_farkas_certificate():
-    surface = as_fan(secondary_fan(library.sphere(5)))
+    surface = secondary_fan(library.sphere(5))
     fan = mother(0).product(surface)
     assert len(fan) == 10 * len(surface) > 2000
     result = polytopality(fan)
@@ -55,7 +54,7 @@ def test_mother_of_all_examples_times_a_surface_fan_is_refused_with_a_checked_fa
 
 
 def test_polytopal_times_polytopal_is_polytopal():
-    surface = as_fan(secondary_fan(library.tetrahedron()))
+    surface = secondary_fan(library.tetrahedron())
     fan = mother(Fraction(1, 2)).product(surface)
     result = polytopality(fan)
     assert result.polytopal
@@ -110,7 +109,7 @@ def test_the_steps_are_reported_through_progress():
 @settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(surfaces(max_punctures=4, max_edges=9))
 def test_random_surface_fans_get_checked_certificates_and_tampering_is_caught(surface):
-    fan = as_fan(secondary_fan(surface))
+    fan = secondary_fan(surface)
     result = polytopality(fan)
     assert result.polytopal, "Joswig-Loewe-Springborn: secondary fans of surfaces are polytopal"
     data = roundtrip(result.certificate_data())
@@ -132,7 +131,7 @@ def test_work_that_does_not_fit_in_memory_is_refused_before_it_starts(monkeypatc
 
 def test_the_command_line_exits_2_when_the_work_does_not_fit(tmp_path, monkeypatch, capsys):
     from hyperfan.cli.main import main
-    from hyperfan.polyhedra.fan_formats import write_fan
+    from hyperfan.io import write_fan
 
     path = tmp_path / "mother.json"
     write_fan(mother(0), path, "hyperfan")
