@@ -5,7 +5,6 @@ The spec file, a JSON object, is documented with an example of each kind of entr
 
     {
       "jobs": 2,
-      "polytopality_max_cones": 100,
       "surfaces": [
         {"genus": 0, "punctures": [3, 4, 5], "decoration": "standard"},
         {"genus": 0, "punctures": 4, "decoration": "random", "seeds": [1, 2, 3]},
@@ -117,7 +116,7 @@ def surfaces_of(spec: dict[str, Any]) -> list[tuple[str, str, DecoratedTriangula
     return result
 
 
-def census_row(name: str, decoration: str, surface: DecoratedTriangulation, polytopality_max_cones: int = 100) -> CensusRow:
+def census_row(name: str, decoration: str, surface: DecoratedTriangulation, polytopality_max_cones: Optional[int] = None) -> CensusRow:
     """One row of the census (see the module docstring)."""
     from .parallel import run_reverse_search
 
@@ -133,7 +132,7 @@ def census_row(name: str, decoration: str, surface: DecoratedTriangulation, poly
             met.setdefault(fingerprint, dim)
     empty = sum(1 for d in met.values() if d == 0)
     polytopal = "skipped"
-    if len(fan.maximal_cones) <= polytopality_max_cones:
+    if polytopality_max_cones is None or len(fan.maximal_cones) <= polytopality_max_cones:
         polytopal = _polytopality(fan)
     return CensusRow(
         name,
@@ -165,7 +164,7 @@ def _polytopality(fan) -> str:
     return f"unchecked: {verdict}"
 
 
-def _row_task(payload: tuple[str, str, dict[str, Any], int]) -> dict[str, Any]:
+def _row_task(payload: tuple[str, str, dict[str, Any], Optional[int]]) -> dict[str, Any]:
     name, decoration, data, limit = payload
     return asdict(census_row(name, decoration, from_data(data), limit))
 
@@ -175,7 +174,7 @@ def run_census(spec: dict[str, Any], jobs: Optional[int] = None, progress=None) 
     jobs = int(jobs or spec.get("jobs", 1))
     if jobs < 1:
         raise InputError(f"jobs must be at least 1, got {jobs}")
-    limit = int(spec.get("polytopality_max_cones", 100))
+    limit = None if spec.get("polytopality_max_cones") is None else int(spec["polytopality_max_cones"])
     payloads = [(name, decoration, to_data(s), limit) for name, decoration, s in surfaces_of(spec)]
     if jobs == 1 or len(payloads) == 1:
         rows = []
