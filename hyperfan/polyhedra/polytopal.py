@@ -14,15 +14,21 @@ its rays gives ``sum l_r h_r = 0`` (phi is linear there).  For every interior wa
 C and C', a relation ``R`` among the rays of F and one ray p of C and q of C' off F, with
 ``R_q > 0``, gives ``R . h <= -t``: indeed on C, ``sum_F R_r h_r = <v_C, sum_F R_r r> =
 -R_p h_p - R_q <v_C, q>``, so ``R . h = R_q (<v_C', q> - <v_C, q>)``, negative exactly when
-phi bends the right way at F.  Maximise t <= 1 exactly (cdd's GMP simplex).
+phi bends the right way at F.  Maximise t <= 1.  First untrusted, in floating point
+(:mod:`.float_lp`, HiGHS), the heights then made exact (rational reconstruction, an exact
+solve for the cone relations) and checked exactly; if they do not survive, exactly (cdd's
+GMP simplex over a basis of the piecewise linear functions), within a size bound.
 
 * t > 0: the heights give v_C (solve ``<v_C, r> = h_r``); the certificate is the v_C and the
-  polyhedron ``conv(v_C) + S^dual``, whose normal fan is computed (cdd, exactly) and compared
-  with the fan: the inner facet normals through v_C must be exactly the rays of C.
+  polyhedron ``conv(v_C) + S^dual``.
 * t = 0: a Farkas certificate: multipliers y_F >= 0 (not all zero) on the wall relations and
   z on the cone relations with ``sum y_F R_F + sum z E = 0``.  Any admissible h would give
   ``0 > sum y_F R_F . h = -sum z E . h = 0``.  :func:`check_certificate` verifies it
-  from the fan alone, without the LP.
+  from the fan alone, without the LP (linear in the certificate when it lists the z).
+
+The heights are checked by the local criterion of :func:`_local_problem` (continuity and
+strict concavity at every interior wall), which for a valid fan with convex support is
+equivalent to the normal fan of the polyhedron being the fan: linear in the fan.
 
 A fan whose support is not convex is not a normal fan; the result says so, with a witness
 (a point of the convex hull of the support that no cone covers).
@@ -39,22 +45,24 @@ The "mother of all examples" (Sage's ``RationalPolyhedralFan.is_polytopal``):
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
+from fractions import Fraction
 from typing import Any, Optional
 
-from ..errors import CertificateError, InternalError
-from ..numbers import dot, format_integer, format_rational, get_backend, parse_rational, primitive_integer_vector, to_fraction
+import flint
+
+from ..errors import CertificateError, InputError, InternalError
+from ..numbers import dot, format_integer, format_rational, get_backend, parse_rational, primitive_integer_vector
 from ..numbers.linalg import canonical_basis, kernel, products, project_orthogonally, rank, solve
 from ..progress import ProgressCallback, no_progress
-from . import cdd_adapter
+from . import cdd_adapter, float_lp
 from .cone import Cone
 from .fan import Fan
 from .verify import Report, verify
 
 IntVector = tuple[int, ...]
 
-__all__ = ["Polytopality", "polytopality", "check_certificate", "CERTIFICATE_FORMAT"]
+__all__ = ["Polytopality", "polytopality", "check_certificate", "CERTIFICATE_FORMAT", "POLYTOPALITY_STEPS", "WorkTooLargeError"]
 
 CERTIFICATE_FORMAT = "hyperfan-polytopality/1"
 POLYTOPAL = "polytopal"
@@ -83,6 +91,8 @@ class Polytopality:
     heights: Optional[tuple[tuple[Any, ...], ...]] = None
     polyhedron: Optional[dict[str, Any]] = None
     wall_multipliers: Optional[tuple[tuple[Wall, Any], ...]] = None
+    cone_multipliers: Optional[tuple[tuple[int, tuple[tuple[int, int], ...], Any], ...]] = None
+    method: str = ""
 
     @property
     def polytopal(self) -> bool:
@@ -107,6 +117,10 @@ class Polytopality:
             data["walls"] = [
                 {"cones": list(w.cones), "relation": [list(p) for p in w.relation], "multiplier": format_rational(y)}
                 for w, y in self.wall_multipliers
+            ]
+        if self.cone_multipliers is not None:
+            data["cone_relations"] = [
+                {"cone": k, "relation": [list(p) for p in rel], "multiplier": format_rational(z)} for k, rel, z in self.cone_multipliers
             ]
         if not self.report.is_valid:
             data["violations"] = [v.to_data() for v in self.report.violations]
@@ -174,21 +188,217 @@ def piecewise_linear_basis(fan: Fan, gauge: bool = False) -> tuple[tuple[int, ..
     return kernel(rows, n) if rows else kernel([], n)
 
 
-POLYTOPALITY_STEPS = 4  # verify, walls and basis, the linear program, the answer: for progress reports
+POLYTOPALITY_STEPS = 4  # for progress reports: the steps of POLYTOPALITY_PHASES
+POLYTOPALITY_PHASES = ("walls", "solve", "check", "answer")  # progress(k, 4): the first k are done
+METHODS = ("auto", "float", "exact")
+BEND = 1e-9  # the smallest normalised bend the proposer must reach before its heights are tried
+DENOMINATORS = (10**6, 10**12, None)  # rational reconstruction bounds, None: the floats themselves
+EXACT_LP_ENTRIES = 4_000_000  # (walls or cone relations) x rays: beyond this the exact LP is refused
 
 
-def polytopality(fan: Fan, progress: ProgressCallback | None = None) -> Polytopality:
+class WorkTooLargeError(InputError):
+    """The work would not fit: raised before it starts, with what it would need."""
+
+
+def polytopality(fan: Fan, progress: ProgressCallback | None = None, method: str = "auto") -> Polytopality:
     """Decide exactly whether ``fan`` is the inner normal fan of a polyhedron;
-    ``progress(steps done, POLYTOPALITY_STEPS)`` is called as it goes."""
+    ``progress(k, POLYTOPALITY_STEPS)`` when the first k of :data:`POLYTOPALITY_PHASES`
+    (verifier and walls, the solve, the exact check, the answer) are done.
+
+    ``method``: ``"auto"`` (the floating-point proposer of :mod:`.float_lp`, its answer made
+    exact and checked; the exact LP if it does not survive or ``highspy`` is missing), ``"float"``
+    (the proposer only), ``"exact"`` (the exact LP only).  Whatever the method, what is
+    returned has been checked exactly by the local criterion of :func:`check_certificate`.
+    """
+    if method not in METHODS:
+        raise InputError(f"unknown polytopality method {method!r}: use one of {', '.join(METHODS)}")
     step = progress or no_progress
+    result = _decide(fan, step, method)
+    step(POLYTOPALITY_STEPS, POLYTOPALITY_STEPS)
+    return result
+
+
+def _decide(fan: Fan, step: ProgressCallback, method: str) -> Polytopality:
     hull = fan.convex_hull()
     report = verify(fan, support=hull)
-    step(1, POLYTOPALITY_STEPS)
     if not report.is_valid:
         if verify(fan, support=None).is_valid:
             return Polytopality(fan, NON_CONVEX, report, hull)
         return Polytopality(fan, NOT_A_FAN, report, hull)
     walls = walls_of(fan)
+    relations = cone_relations(fan)
+    step(1, POLYTOPALITY_STEPS)
+    if method != "exact":
+        if not float_lp.available():
+            if method == "float":
+                raise InputError("the method 'float' needs highspy: pip install 'hyperfan[lp]'")
+        else:
+            _fits("the floating-point LP", PROPOSER_BYTES * sum(len(rel) + 1 for rel in [*(w.relation for w in walls), *(r for _, r in relations)]))
+            found = _proposed(fan, hull, report, walls, relations, step)
+            if found is not None:
+                return found
+            if method == "float":
+                raise InternalError("the floating-point proposal did not survive the exact check")
+    return _exact(fan, hull, report, walls, relations, step)
+
+
+PROPOSER_BYTES = 400  # memory of the proposer per nonzero of its matrix (HiGHS, NumPy and the Python rows), generously
+
+
+def _available_memory() -> Optional[int]:
+    """Bytes of memory available now (Linux's MemAvailable), None where unknown."""
+    try:
+        with open("/proc/meminfo") as meminfo:
+            for line in meminfo:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        return None
+    return None
+
+
+def _fits(what: str, needed: float) -> None:
+    """Raise :class:`WorkTooLargeError` (before starting) if ``needed`` bytes are not available."""
+    available = _available_memory()
+    if available is not None and needed > available:
+        raise WorkTooLargeError(f"{what} would need about {needed / 2**30:.1f} GiB of memory, {available / 2**30:.1f} GiB are available; not started")
+
+
+def _admissible(values: list[Any], walls: list[Wall], relations: list[tuple[int, tuple[tuple[int, int], ...]]]) -> bool:
+    """Exactly: h bends strictly the right way at every wall and is linear on every cone."""
+    return all(sum(c * values[r] for r, c in rel) == 0 for _, rel in relations) and all(
+        sum(c * values[r] for r, c in wall.relation) < 0 for wall in walls
+    )
+
+
+def _reconstructed(floats: list[float], bound: Optional[int]) -> list[Fraction]:
+    """Exact rationals near ``floats``: the best with denominator at most ``bound``, or the
+    floats' own (dyadic) values."""
+    return [Fraction(x) if bound is None else Fraction(x).limit_denominator(bound) for x in floats]
+
+
+PROJECTION_RAYS = 1500  # the exact solve is dense (Dixon): beyond this many rays in cone relations it is not tried
+PRIME = 2**61 - 1  # for the rank profile of the cone relations (a wrong guess only fails the exact check)
+
+
+def _rank_profile(rows: list[tuple[tuple[int, int], ...]]) -> tuple[list[int], list[int]]:
+    """Independent rows and pivot columns of sparse integer rows, by elimination modulo
+    :data:`PRIME` (generically the rational rank profile; untrusted, the caller checks)."""
+    pivots: dict[int, dict[int, int]] = {}
+    chosen = []
+    for i, row in enumerate(rows):
+        current = {c: v % PRIME for c, v in row if v % PRIME}
+        while current:
+            lead = min(current)
+            pivot = pivots.get(lead)
+            if pivot is None:
+                inverse = pow(current[lead], -1, PRIME)
+                pivots[lead] = {c: v * inverse % PRIME for c, v in current.items()}
+                chosen.append(i)
+                break
+            factor = current[lead]
+            for c, v in pivot.items():
+                value = (current.get(c, 0) - factor * v) % PRIME
+                if value:
+                    current[c] = value
+                else:
+                    current.pop(c, None)
+    return chosen, sorted(pivots)
+
+
+def _projected(values: list[Any], relations: list[tuple[int, tuple[tuple[int, int], ...]]]) -> list[Any]:
+    """Heights that satisfy every cone relation exactly, near ``values``: the values at the
+    rays that are not pivots of the relations are kept, those at the pivots solved for exactly
+    (one square system, FLINT's Dixon solver)."""
+    rows = [rel for _, rel in relations]
+    if not rows or len({r for row in rows for r, _ in row}) > PROJECTION_RAYS:
+        return values
+    independent, pivot_rays = _rank_profile(rows)
+    position = {r: k for k, r in enumerate(pivot_rays)}
+    square = [[0] * len(pivot_rays) for _ in independent]
+    rhs = []
+    for line, i in zip(square, independent):
+        total = flint.fmpq(0)
+        for r, c in rows[i]:
+            if r in position:
+                line[position[r]] = c
+            else:
+                total -= c * values[r]
+        rhs.append([total])
+    try:
+        solution = flint.fmpq_mat(square).solve(flint.fmpq_mat(rhs), algorithm="dixon")
+    except ZeroDivisionError:  # the rank profile modulo the prime was not the rational one
+        return values
+    projected = list(values)
+    for r, k in position.items():
+        projected[r] = solution[k, 0]
+    return projected
+
+
+def _proposed(fan: Fan, hull: Cone, report: Report, walls: list[Wall], relations: list, step: ProgressCallback) -> Optional[Polytopality]:
+    """The proposer's heights or Farkas multipliers, made exact and checked; None if they do
+    not survive.  The proposer works in the variables ``g_r = h_r / m_r``, m_r the largest
+    entry of the ray (rays of surface fans can have entries of thousands of bits)."""
+    rows = [w.relation for w in walls]
+    cone_rows = [rel for _, rel in relations]
+    scales = [max(abs(x) for x in ray) for ray in fan.rays]
+    bend, floats = float_lp.propose_heights(len(fan.rays), rows, cone_rows, scales)
+    step(2, POLYTOPALITY_STEPS)
+    if bend is None or floats is None:
+        return None
+    if bend > BEND:
+        for bound in DENOMINATORS:
+            values = [flint.fmpq(f.numerator * m, f.denominator) for f, m in zip(_reconstructed(floats, bound), scales)]
+            if not _admissible(values, walls, relations):
+                values = _projected(values, relations)
+            if not _admissible(values, walls, relations):
+                continue
+            heights = _heights(fan, hull, values)
+            if _local_problem(fan, heights) is None:
+                step(3, POLYTOPALITY_STEPS)
+                return Polytopality(fan, POLYTOPAL, report, hull, heights, _polyhedron_data(fan, hull, heights), method="floating-point LP, made exact and checked")
+        return None
+    multipliers = float_lp.propose_farkas(len(fan.rays), rows, cone_rows, scales)
+    if multipliers is None:
+        return None
+    wall_scales, cone_scales = float_lp.row_scales(rows, scales), float_lp.row_scales(cone_rows, scales)
+    for bound in DENOMINATORS:
+        wall_y = [max(f, Fraction(0)) / s for f, s in zip(_reconstructed(multipliers[0], bound), wall_scales)]
+        cone_z = [f / s for f, s in zip(_reconstructed(multipliers[1], bound), cone_scales)]
+        if not any(wall_y):
+            continue
+        combined: dict[int, Fraction] = {}
+        for multiplier, rel in [*zip(wall_y, rows), *zip(cone_z, cone_rows)]:
+            if multiplier:
+                for r, c in rel:
+                    combined[r] = combined.get(r, 0) + multiplier * c
+        if not any(combined.values()):
+            step(3, POLYTOPALITY_STEPS)
+            return Polytopality(
+                fan, NOT_POLYTOPAL, report, hull,
+                wall_multipliers=tuple((w, m) for w, m in zip(walls, wall_y) if m),
+                cone_multipliers=tuple((k, rel, m) for (k, rel), m in zip(relations, cone_z) if m),
+                method="floating-point LP, made exact and checked",
+            )
+    return None
+
+
+def _exact(fan: Fan, hull: Cone, report: Report, walls: list[Wall], relations: list, step: ProgressCallback) -> Polytopality:
+    """The exact LP (cdd's GMP simplex) over a basis of the piecewise linear functions."""
+    functions = len(fan.rays)  # at most: the piecewise linear functions, from a kernel of (relations x rays)
+    entries = max(len(walls), len(relations)) * functions
+    if entries > EXACT_LP_ENTRIES:
+        bits = max((abs(x).bit_length() for r in fan.rays for x in r), default=1)
+        gib = entries * (48 + fan.ambient_dim * bits // 4) / 2**30
+        raise WorkTooLargeError(
+            f"the exact polytopality LP would have {len(walls)} rows and up to {functions} columns, after a kernel of "
+            f"{len(relations)} x {functions} "
+            f"({entries:,} entries, about {gib:.1f} GiB, and time growing with it); not started. "
+            + ("The floating-point proposer (highspy) did not give a certificate that survives the exact check."
+               if float_lp.available() else "Install highspy (pip install 'hyperfan[lp]') for the floating-point proposer.")
+        )
+    bits = max((abs(x).bit_length() for r in fan.rays for x in r), default=1)
+    _fits("the exact polytopality LP", entries * (48 + fan.ambient_dim * bits // 4))
     basis = piecewise_linear_basis(fan, gauge=True)
     n = len(fan.rays)
     wall_rows = [[0] * n for _ in walls]
@@ -199,16 +409,19 @@ def polytopality(fan: Fan, progress: ProgressCallback | None = None) -> Polytopa
     k = len(basis)
     rows = [[0, *(-x for x in jump), -1] for jump in jumps]
     rows.append([1] + [0] * k + [-1])
-    step(2, POLYTOPALITY_STEPS)
     status, value, point = cdd_adapter.linear_program(rows, [0] * (k + 1) + [1], maximize=True)
     if status != "optimal" or value is None or point is None:
         raise InternalError(f"the polytopality LP ended with status {status}")
-    step(3, POLYTOPALITY_STEPS)
+    step(2, POLYTOPALITY_STEPS)
     if value > 0:
         values = [sum((point[j] * b[r] for j, b in enumerate(basis) if b[r]), get_backend().zero) for r in range(n)]
         heights = _heights(fan, hull, values)
-        return Polytopality(fan, POLYTOPAL, report, hull, heights, _polyhedron_data(fan, hull, heights))
-    return Polytopality(fan, NOT_POLYTOPAL, report, hull, wall_multipliers=_farkas(walls, jumps, k))
+        problem = _local_problem(fan, heights)
+        if problem is not None:
+            raise InternalError(f"the exact LP heights fail the check: {problem}")
+        step(3, POLYTOPALITY_STEPS)
+        return Polytopality(fan, POLYTOPAL, report, hull, heights, _polyhedron_data(fan, hull, heights), method="exact LP")
+    return Polytopality(fan, NOT_POLYTOPAL, report, hull, wall_multipliers=_farkas(walls, jumps, k), method="exact LP")
 
 
 def _complement_basis(fan: Fan, support: Cone) -> tuple[IntVector, ...]:
@@ -229,52 +442,62 @@ def _heights(fan: Fan, support: Cone, values: list[Any]) -> tuple[tuple[Any, ...
     return tuple(heights)
 
 
-def _normal_fan_mismatch(fan: Fan, support: Cone, heights: tuple[tuple[Any, ...], ...], exhaustive: bool = False) -> Optional[str]:
-    """Compare the inner normal fan of P = conv(heights) + support^dual with the fan; None if
-    they agree, otherwise what differs.
+def _local_problem(fan: Fan, heights: tuple[tuple[Any, ...], ...]) -> Optional[str]:
+    """The local criterion: None if phi (``<v_C, .>`` on C) is continuous across every interior
+    wall and strictly concave there, otherwise what fails.
 
-    The normal cone N(v_C) of v_C contains C iff every ray r of C attains ``min_u <r, u>``
-    (over all v_u) at v_C (the recession directions are nonnegative on r, as r is in the
-    support).  If that holds for every C and the v_C are distinct, then N(v_C) = C: a generic
-    w in N(v_C) outside C lies in the interior of some C' in N(v_C'), so both v_C and v_C'
-    minimise w, but v_C is the unique minimiser of an interior point of its normal cone.
-    Every vertex of P is some v_C, so the normal fan is exactly the fan.  Cost: one integer
-    matrix product (rays x vertices).  ``exhaustive`` also computes P's facets with cdd and
-    checks that the facet normals through each v_C are exactly the rays of C.
+    *Claim.*  For a valid fan with convex support S (which the verifier proves) this holds iff
+    the inner normal fan of P = conv(v_C) + S^dual is exactly the fan.  *Proof* (if).
+    Continuity across walls makes phi continuous on S: two cones meeting in a face G are
+    joined through cones containing G, consecutive ones sharing a wall (S is convex, so the
+    star of G is connected through its walls).  Along a segment in S that meets no cone of
+    codimension 2 (generic), phi is piecewise linear and its slope drops strictly at every
+    wall crossed; so phi is concave on generic segments, hence on S by continuity, and
+    ``phi(w) = min_C <v_C, w>``: the support function of P, so N(v_C) contains C.  If
+    ``<v_C', w> = phi(w)`` for w in the interior of C, C' != C, then the linear function
+    ``<v_C', .>`` and the concave phi agree on C' and at w, hence on the segments from w to
+    C'; a generic one crosses a wall, where phi bends strictly: impossible.  So v_C is the
+    only minimiser on the interior of C, no other cone's interior meets N(v_C) (a closed
+    convex cone in S, the closure of its interior), and N(v_C) = C; every vertex of P is
+    some v_C.  (Only if: the normal fan of P is the fan, so phi is its support function.)
+    Cost: per interior wall, scalar products with its rays and one ray off it: linear.
     """
-    if len(set(map(tuple, heights))) != len(heights):
-        return "two maximal cones have the same vertex"
-    denominator = 1
-    for v in heights:
-        for x in v:
-            denominator = math.lcm(denominator, int(to_fraction(x).denominator))
-    scaled = [[int(to_fraction(x) * denominator) for x in v] for v in heights]
-    values = products(list(fan.rays), scaled)
-    minima = [min(row) for row in values]
-    for k, rays in enumerate(fan.cone_rays):
-        for r in rays:
-            if values[r][k] != minima[r]:
-                return f"the ray {list(fan.rays[r])} of cone {k} does not attain its minimum over the polyhedron at the cone's vertex"
-    if exhaustive:
-        perp = _complement_basis(fan, support)
-        facets, _equations = cdd_adapter.polyhedron_inequalities(heights, list(support.facets), fan.ambient_dim)
-        normals = [primitive_integer_vector(a) for a in project_orthogonally([f[1:] for f in facets], perp)]
-        for k, (v, rays) in enumerate(zip(heights, fan.cone_rays)):
-            through = {normal for normal, f in zip(normals, facets) if f[0] + dot(f[1:], v) == 0}
-            expected = {fan.rays[r] for r in rays}
-            if through != expected:
-                return f"the normal cone of the vertex of cone {k} has rays {sorted(map(list, through))}, the cone has {sorted(map(list, expected))}"
+    for key, entries in fan.facet_map().items():
+        if len(entries) != 2:
+            continue
+        (i, _), (j, _) = entries
+        difference = [a - b for a, b in zip(heights[i], heights[j])]
+        if any(dot(difference, fan.rays[r]) != 0 for r in key) or any(dot(difference, v) != 0 for v in fan.lineality):
+            return f"the function is not continuous across the wall {sorted(key)} of cones {i} and {j}"
+        q = min(fan.cone_rays[j] - key)
+        if not dot(difference, fan.rays[q]) > 0:
+            return f"the function is not strictly concave across the wall {sorted(key)} of cones {i} and {j}"
+    return None
+
+
+def _facets_mismatch(fan: Fan, support: Cone, heights: tuple[tuple[Any, ...], ...]) -> Optional[str]:
+    """The exhaustive comparison: P's facets computed with cdd, the facet normals through each
+    v_C compared with the rays of C (slow for big fans; the local criterion suffices)."""
+    perp = _complement_basis(fan, support)
+    facets, _equations = cdd_adapter.polyhedron_inequalities(heights, list(support.facets), fan.ambient_dim)
+    normals = [primitive_integer_vector(a) for a in project_orthogonally([f[1:] for f in facets], perp)]
+    for k, (v, rays) in enumerate(zip(heights, fan.cone_rays)):
+        through = {normal for normal, f in zip(normals, facets) if f[0] + dot(f[1:], v) == 0}
+        expected = {fan.rays[r] for r in rays}
+        if through != expected:
+            return f"the normal cone of the vertex of cone {k} has rays {sorted(map(list, through))}, the cone has {sorted(map(list, expected))}"
     return None
 
 
 def _polyhedron_data(fan: Fan, support: Cone, heights: tuple[tuple[Any, ...], ...]) -> dict[str, Any]:
-    problem = _normal_fan_mismatch(fan, support, heights)
-    if problem is not None:
-        raise InternalError(f"the polyhedron of the LP heights has another normal fan: {problem}")
-    inequalities = []
-    for r, ray in enumerate(fan.rays):
-        bound = min(dot(ray, heights[k]) for k, rays in enumerate(fan.cone_rays) if r in rays)
-        inequalities.append([format_rational(-bound), *map(format_integer, ray)])
+    """P's description; its facet inequalities: one per ray a, ``<a, x> >= phi(a) = <a, v_C>``
+    for any cone C containing a (the heights have been checked)."""
+    first = [-1] * len(fan.rays)
+    for k, rays in enumerate(fan.cone_rays):
+        for r in rays:
+            if first[r] < 0:
+                first[r] = k
+    inequalities = [[format_rational(-dot(ray, heights[first[r]])), *map(format_integer, ray)] for r, ray in enumerate(fan.rays)]
     return {
         "vertices": [[format_rational(x) for x in v] for v in heights],
         "recession_rays": [list(a) for a in support.facets],
@@ -346,20 +569,10 @@ def _check_heights(fan: Fan, support: Cone, data: dict[str, Any], exhaustive: bo
         raise CertificateError('a polytopal certificate needs "heights", one vector per maximal cone') from None
     if len(heights) != len(fan.cone_rays) or any(len(v) != fan.ambient_dim for v in heights):
         raise CertificateError("the heights do not match the maximal cones")
-    for key, entries in fan.facet_map().items():
-        if len(entries) != 2:
-            continue
-        (i, _), (j, _) = entries
-        difference = [a - b for a, b in zip(heights[i], heights[j])]
-        if any(dot(difference, fan.rays[r]) != 0 for r in key):
-            raise CertificateError(f"the function is not continuous across the wall {sorted(key)} of cones {i} and {j}")
-        q = min(fan.cone_rays[j] - key)
-        if not dot(difference, fan.rays[q]) > 0:
-            raise CertificateError(f"the function is not strictly concave across the wall {sorted(key)} of cones {i} and {j}")
-    problem = _normal_fan_mismatch(fan, support, heights, exhaustive)
+    problem = _local_problem(fan, heights) or (_facets_mismatch(fan, support, heights) if exhaustive else None)
     if problem is not None:
         raise CertificateError(problem)
-    return "polytopal: heights checked (continuous, strictly concave at every wall) and the normal fan of the polyhedron equals the fan"
+    return "polytopal: heights checked (continuous, strictly concave at every wall), so the normal fan of the polyhedron is the fan"
 
 
 def _ray_relation(fan: Fan, pairs: Any, what: str) -> dict[int, Any]:
@@ -397,6 +610,23 @@ def _check_farkas(fan: Fan, data: dict[str, Any]) -> str:
             combined[r] = combined.get(r, 0) + y * c
     if not positive:
         raise CertificateError("all wall multipliers are zero")
+    if "cone_relations" in data:
+        for entry in data["cone_relations"]:
+            try:
+                k = int(entry["cone"])
+                z = parse_rational(entry["multiplier"])
+            except (KeyError, TypeError, ValueError):
+                raise CertificateError("cannot read a cone relation of the certificate") from None
+            if not 0 <= k < len(fan.cone_rays):
+                raise CertificateError(f"a cone relation names the cone {k}, which does not exist")
+            rel = _ray_relation(fan, entry["relation"], f"cone {k}")
+            if not set(rel) <= fan.cone_rays[k]:
+                raise CertificateError(f"the relation of cone {k} names rays that are not in the cone")
+            for r, c in rel.items():
+                combined[r] = combined.get(r, 0) + z * c
+        if any(combined.values()):
+            raise CertificateError("the combination of the wall and cone relations does not vanish")
+        return "not polytopal: Farkas certificate checked"
     for b in piecewise_linear_basis(fan):
         if sum((c * b[r] for r, c in combined.items()), get_backend().zero) != 0:
             raise CertificateError("the combination of the wall relations does not vanish on every piecewise linear function")
