@@ -11,7 +11,7 @@ from ..errors import FormatError, InternalError
 from ..io import write_fan
 from ..secondary.traversal import secondary_fan
 from .progress import add_quiet_argument
-from .fan_scale import add_scale_arguments, run_scale, uses_scale
+from .fan_scale import add_scale_arguments, check_scale_paths, run_scale, uses_scale
 from ..surface.formats import read_surface
 
 
@@ -65,6 +65,7 @@ def output_format(args: argparse.Namespace) -> str:
 
 def run_fan(args: argparse.Namespace) -> int:
     phases = args.phases
+    check_scale_paths(args)
     check_writable(args.output)
     with phases.phase("reading"):
         surface = read_surface(args.surface)

@@ -10,7 +10,7 @@ import shlex
 from ..errors import InputError
 from ..io import write_fan
 
-__all__ = ["add_scale_arguments", "uses_scale", "run_scale"]
+__all__ = ["add_scale_arguments", "uses_scale", "run_scale", "check_scale_paths"]
 
 
 def add_scale_arguments(parser: argparse.ArgumentParser) -> None:
@@ -22,7 +22,11 @@ def add_scale_arguments(parser: argparse.ArgumentParser) -> None:
         "streamed fan file (hyperfan-fan-stream/1, one maximal cone per line).",
     )
     scale.add_argument("--reverse-search", action="store_true", help="use reverse search even serially")
-    scale.add_argument("-j", "--jobs", type=int, default=1, metavar="N", help="worker processes (default 1)")
+    scale.add_argument(
+        "-j", "--jobs", type=int, default=1, metavar="N",
+        help="worker processes (default 1; at most the machine's cores unless --oversubscribe)",
+    )
+    scale.add_argument("--oversubscribe", action="store_true", help="allow more --jobs than cores")
     scale.add_argument(
         "--dask",
         nargs="?",
@@ -41,6 +45,7 @@ def add_scale_arguments(parser: argparse.ArgumentParser) -> None:
         "--checkpoint-interval", type=float, default=60.0, metavar="SECONDS", help="seconds between checkpoints (default 60)"
     )
     scale.add_argument("--resume", action="store_true", help="continue the run kept at --checkpoint PATH")
+    scale.add_argument("--force", action="store_true", help="let a fresh run replace an existing --checkpoint PATH")
     scale.add_argument(
         "--symmetry",
         action="store_true",
@@ -53,6 +58,17 @@ def add_scale_arguments(parser: argparse.ArgumentParser) -> None:
         help="with --symmetry: write orbit representatives and the group's generators (hyperfan-fan-orbits/1) "
         "instead of the full fan",
     )
+
+
+def check_scale_paths(args: argparse.Namespace) -> None:
+    """Refuse, before reading anything, outputs that would overwrite the surface file or each
+    other (``--checkpoint X.jsonl -o X.jsonl``, ``-o`` onto the checkpoint's cone stream)."""
+    from ..io.atomic import check_paths
+    from ..secondary.checkpoint import stream_path_of
+
+    streamed = bool(args.output) and args.output.endswith(".jsonl") and args.format is None
+    stream = str(stream_path_of(args.checkpoint)) if args.checkpoint and not streamed else None
+    check_paths({"the surface": args.surface}, {"-o": args.output, "--checkpoint": args.checkpoint, "the cone stream": stream})
 
 
 def uses_scale(args: argparse.Namespace) -> bool:
@@ -73,6 +89,13 @@ def run_scale(surface, args: argparse.Namespace, phases) -> int:
         raise InputError("--resume needs --checkpoint PATH")
     if args.jobs < 1:
         raise InputError(f"--jobs must be at least 1, got {args.jobs}")
+    from ..secondary.parallel import available_cores
+
+    if args.jobs > available_cores() and not args.oversubscribe and args.dask in (None, "", "local"):
+        raise InputError(
+            f"--jobs {args.jobs} is more than the {available_cores()} cores this process may use; "
+            "pass --oversubscribe to run that many workers anyway"
+        )
     reverse = args.reverse_search or args.jobs > 1 or args.dask is not None or args.checkpoint or args.resume
     if args.symmetry and reverse:
         raise InputError("--symmetry runs its own orbit traversal, serially; leave out --jobs, --dask, --checkpoint, --resume")
@@ -112,7 +135,7 @@ def _run_reverse_search(surface, args: argparse.Namespace, command: str | None, 
     stream = args.output if (streamed and args.checkpoint) else None
     with phases.phase("traversal", "cones", open_ended=True) as progress:
         run = run_reverse_search(
-            None if args.resume else surface,
+            surface,
             jobs=args.jobs,
             dask=args.dask,
             checkpoint=args.checkpoint,
@@ -121,6 +144,7 @@ def _run_reverse_search(surface, args: argparse.Namespace, command: str | None, 
             interval=args.checkpoint_interval,
             assemble=not stream,
             progress=progress,
+            force=args.force,
         )
     if run.fan is not None:
         with phases.phase("f-vector", "faces", open_ended=True) as progress:

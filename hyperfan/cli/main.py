@@ -77,8 +77,9 @@ def main(argv: Sequence[str] | None = None, started: float | None = None) -> int
     except HyperfanError as error:
         print(f"hyperfan {args.command}: internal error (please report): {error}", file=sys.stderr)
         return 3
-    except KeyboardInterrupt:
-        print(f"hyperfan {args.command}: interrupted", file=sys.stderr)
+    except KeyboardInterrupt as interrupt:
+        said = f": {interrupt}" if str(interrupt) else ""
+        print(f"hyperfan {args.command}: interrupted{said}", file=sys.stderr)
         return 130
 
 

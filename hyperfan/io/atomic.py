@@ -5,7 +5,17 @@ to a temporary file with a unique name, created exclusively (``O_EXCL``) in the 
 folder (so the rename stays on one file system), is flushed and ``fsync``-ed, renamed over
 the target (atomic on POSIX file systems), and the folder is ``fsync``-ed so that the rename
 survives a power loss.  On any failure or exception the temporary file is removed and the
-target is as it was.
+target is as it was.  The temporary name, ``.NAME.PID.RANDOM.tmp``, is new for every write
+and opened without following symbolic links, so concurrent writers of one path never share
+one (the last rename wins, and each wrote a whole file), and a planted link is refused; the
+temporary files of writers killed outright (their process gone) are removed by the next
+write of the same path.
+
+Every file hyperfan writes goes through this writer, with one exception: the cone stream of
+a checkpoint (:mod:`hyperfan.secondary.checkpoint`) is appended to while the run goes on and
+``fsync``-ed before every state that covers it, and its covered part is guarded by a hash.
+:func:`check_paths` refuses an output that is an input, or another output, before a command
+computes anything.
 
 >>> import tempfile, pathlib
 >>> folder = pathlib.Path(tempfile.mkdtemp())
@@ -24,9 +34,9 @@ import secrets
 from pathlib import Path
 from typing import IO, Iterator
 
-from ..errors import FormatError
+from ..errors import FormatError, InputError
 
-__all__ = ["atomic_write", "atomic_writer", "fsync_folder"]
+__all__ = ["atomic_write", "atomic_writer", "fsync_folder", "check_paths"]
 
 
 def fsync_folder(folder: str | Path) -> None:
@@ -43,6 +53,35 @@ def fsync_folder(folder: str | Path) -> None:
         os.close(fd)
 
 
+def _remove_stale(folder: Path, name: str) -> None:
+    """Remove the temporary files of ``name`` left by writers that were killed (SIGKILL, power
+    loss): those whose process (the number in the name) no longer runs on this machine.  A
+    temporary file of a live writer is left alone."""
+    prefix = f".{name}."
+    try:
+        entries = [entry for entry in os.listdir(folder) if entry.startswith(prefix) and entry.endswith(".tmp")]
+    except OSError:
+        return
+    for entry in entries:
+        pid = entry[len(prefix):-len(".tmp")].split(".")[0]
+        if not pid.isdigit() or _alive(int(pid)):
+            continue
+        with contextlib.suppress(OSError):
+            os.unlink(folder / entry)
+
+
+def _alive(pid: int) -> bool:
+    if pid == os.getpid():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:  # it exists, but belongs to someone else
+        return True
+    return True
+
+
 @contextlib.contextmanager
 def atomic_writer(path: str | Path, binary: bool = False) -> Iterator[IO]:
     """A text (UTF-8) or ``binary`` handle whose content replaces ``path`` atomically when the
@@ -50,11 +89,12 @@ def atomic_writer(path: str | Path, binary: bool = False) -> Iterator[IO]:
     :class:`FormatError`."""
     path = Path(path)
     folder = path.parent if str(path.parent) else Path(".")
+    _remove_stale(folder, path.name)
     try:
         while True:
-            tmp = folder / f".{path.name}.{secrets.token_hex(6)}.tmp"
+            tmp = folder / f".{path.name}.{os.getpid()}.{secrets.token_hex(6)}.tmp"
             try:
-                fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
+                fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_NOFOLLOW", 0), 0o666)
                 break
             except FileExistsError:
                 continue
@@ -79,3 +119,29 @@ def atomic_write(path: str | Path, content: str | bytes) -> None:
     """Replace ``path`` by ``content`` (text or bytes) atomically (see the module docstring)."""
     with atomic_writer(path, binary=isinstance(content, bytes)) as handle:
         handle.write(content)
+
+
+def _same_file(one: str | Path, other: str | Path) -> bool:
+    try:
+        return os.path.samefile(one, other)
+    except OSError:  # one of them does not exist (yet): compare where they would be
+        return os.path.realpath(one) == os.path.realpath(other)
+
+
+def check_paths(inputs: dict[str, str | Path | None], outputs: dict[str, str | Path | None]) -> None:
+    """Refuse, before any computation, an output that is one of the inputs or another output
+    (:class:`InputError` naming both): ``inputs`` and ``outputs`` map what the command line
+    calls a file (``"-o"``, ``"--checkpoint"``, ``"the surface"``) to its path, or ``None``.
+
+    >>> check_paths({"the surface": "a.json"}, {"-o": "./a.json"})
+    Traceback (most recent call last):
+    hyperfan.errors.InputError: -o ./a.json is the surface a.json: hyperfan does not overwrite its input; choose another output
+    """
+    given_outputs = [(name, path) for name, path in outputs.items() if path is not None]
+    for index, (name, path) in enumerate(given_outputs):
+        for source, input_path in inputs.items():
+            if input_path is not None and _same_file(path, input_path):
+                raise InputError(f"{name} {path} is {source} {input_path}: hyperfan does not overwrite its input; choose another output")
+        for other, other_path in given_outputs[:index]:
+            if _same_file(path, other_path):
+                raise InputError(f"{name} {path} and {other} {other_path} are one file: give them different paths")

@@ -32,8 +32,10 @@ lines in the stream does.
 
 from __future__ import annotations
 
+import hashlib
 import os
 import resource
+import signal
 import time
 from collections import deque
 from dataclasses import dataclass, field
@@ -43,7 +45,7 @@ from typing import Any, Optional
 from ..errors import InputError
 from ..surface.formats import from_data, to_data
 from ..surface.triangulation import DecoratedTriangulation
-from .checkpoint import State, read_state, stream_path_of, write_state
+from .checkpoint import State, check_stream, lock_stream, read_state, stream_location, stream_path_of, surface_hash, write_state
 from ..io.stream import dump_line, fan_from_stream, header
 from .assembly import assemble_fan
 from .records import ConeRecord
@@ -51,7 +53,40 @@ from .reverse_search import explore_task, root_of
 from .traversal import SurfaceFan
 from ..progress import ProgressCallback
 
-__all__ = ["RunResult", "run_reverse_search", "peak_memory_mib"]
+__all__ = ["RunResult", "run_reverse_search", "peak_memory_mib", "available_cores", "worker_start"]
+
+
+def available_cores() -> int:
+    """The cores this process may run on (its CPU affinity where the system tells, else
+    :func:`os.cpu_count`): the bound of the CLI's ``--jobs``."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):
+        return max(1, os.cpu_count() or 1)
+
+
+def worker_start(master: int) -> None:
+    """The initializer of every worker process: Ctrl-C is the master's to handle (a worker
+    ignores SIGINT, so no worker prints a traceback), and a worker dies with its master.
+
+    On Linux the kernel sends the worker SIGKILL when the master ends, however it ends
+    (``prctl(PR_SET_PDEATHSIG)``; SIGKILL of the master included); the check of
+    :func:`os.getppid` afterwards covers a master that died before the call.  Elsewhere
+    (macOS, the BSDs) there is no such call: a worker whose master was SIGKILLed finds out
+    only when it next talks to it, that is when its task is done.
+    """
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if hasattr(os, "sched_getaffinity"):  # Linux
+        try:
+            import ctypes
+
+            libc = ctypes.CDLL(None, use_errno=True)
+            PR_SET_PDEATHSIG = 1
+            libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+        except (OSError, AttributeError):  # pragma: no cover - a libc without prctl
+            pass
+    if os.getppid() != master:
+        os._exit(1)
 
 
 def peak_memory_mib() -> dict[str, float]:
@@ -126,7 +161,9 @@ class _Executor:
             # without a main guard works), and the master has no threads at this point
             methods = multiprocessing.get_all_start_methods()
             context = multiprocessing.get_context("fork" if "fork" in methods else "spawn")
-            self._pool = ProcessPoolExecutor(max_workers=jobs, mp_context=context)
+            self._pool = ProcessPoolExecutor(
+                max_workers=jobs, mp_context=context, initializer=worker_start, initargs=(os.getpid(),)
+            )
 
     def submit(self, payload: Any) -> Any:
         if self.kind == "dask":
@@ -143,7 +180,7 @@ class _Executor:
         if self.kind == "processes":
             from concurrent.futures import FIRST_COMPLETED, wait
 
-            return list(wait(futures, return_when=FIRST_COMPLETED).done)
+            return list(wait(futures, timeout=0.5, return_when=FIRST_COMPLETED).done)
         return list(futures)
 
     def close(self) -> None:
@@ -173,6 +210,7 @@ def run_reverse_search(
     assemble: bool = True,
     inspect: bool = False,
     progress: ProgressCallback | None = None,
+    force: bool = False,
 ) -> RunResult:
     """The secondary fan by reverse search, serially, on ``jobs`` processes or on Dask.
 
@@ -182,6 +220,12 @@ def run_reverse_search(
     the checkpoint's).  ``budget``: cones per task (default adaptive).  ``assemble=False``
     leaves the fan in the stream (``checkpoint`` needed) instead of building a
     :class:`SurfaceFan` in memory.  ``inspect``: census data on intermediate triangulations.
+    ``force``: a fresh run may replace an existing checkpoint (else that is an :class:`InputError`).
+
+    Checkpoints are checked as untrusted input (:mod:`hyperfan.secondary.checkpoint`).  A
+    Ctrl-C (:class:`KeyboardInterrupt`) during a checkpointed run saves the state (the tasks
+    running count as pending) and then ends the run with a :class:`KeyboardInterrupt` whose
+    message says so; the workers ignore SIGINT.
 
     Long because it is the one loop that owns the run's state (the pending subtrees, the
     stream's length and the checkpoint's timing) for all three executors; the state is
@@ -197,21 +241,36 @@ def run_reverse_search(
         raise InputError("streaming cones while the traversal runs needs a checkpoint path")
     started = time.perf_counter()
     stream_handle = None
+    digest: Any = None
     state: State | None = None
     records: list[ConeRecord] = []
     if resume:
         state = read_state(checkpoint)  # type: ignore[arg-type]
         stored = from_data(state.surface, state.arithmetic)
-        if surface is not None and to_data(surface) != to_data(stored):
-            raise InputError(f"the checkpoint {checkpoint} is of another surface")
+        if surface is not None and surface_hash(to_data(surface)) != state.surface_sha256:
+            raise InputError(
+                f"the checkpoint {checkpoint} is of another surface ({_describe(stored)}, sha256 "
+                f"{state.surface_sha256[:12]}) than the one given ({_describe(surface)}, sha256 {surface_hash(to_data(surface))[:12]})"
+            )
         surface = stored
         q = tuple(state.root_point)
-        stream_path = Path(checkpoint).parent / state.stream  # type: ignore[arg-type]
+        if len(q) != surface.num_punctures:
+            raise InputError(f"{checkpoint}: \"root_point\" has {len(q)} coordinates, the surface {surface.num_punctures} punctures")
+        stream_path, _ = stream_location(checkpoint, state.stream)  # type: ignore[arg-type]
         if stream is not None and Path(stream).resolve() != stream_path.resolve():
             raise InputError(f"the checkpoint {checkpoint} streams its cones to {stream_path}, not to {stream}")
-        stream_handle = stream_path.open("r+b") if stream_path.exists() else None
-        if stream_handle is None:
-            raise InputError(f"the cone stream {stream_path} of checkpoint {checkpoint} is missing")
+        try:
+            stream_handle = os.fdopen(os.open(stream_path, os.O_RDWR), "r+b")
+        except FileNotFoundError:
+            raise InputError(f"the cone stream {stream_path} of checkpoint {checkpoint} is missing") from None
+        except OSError as error:
+            raise InputError(f"cannot open the cone stream {stream_path} of checkpoint {checkpoint}: {error.strerror}") from None
+        lock_stream(stream_handle, checkpoint)  # type: ignore[arg-type]
+        try:
+            digest = check_stream(stream_handle, state, checkpoint)  # type: ignore[arg-type]
+        except BaseException:
+            stream_handle.close()
+            raise
         stream_handle.truncate(state.stream_bytes)  # lines past the state are redone
         stream_handle.seek(state.stream_bytes)
         pending: deque[list[Any]] = deque(state.pending)
@@ -223,20 +282,36 @@ def run_reverse_search(
         pending = deque([[to_data(root.triangulation)]])
         done = 0
         if checkpoint is not None:
-            stream_path = Path(stream) if stream is not None else stream_path_of(checkpoint)
-            stream_handle = stream_path.open("wb")
-            stream_handle.write(dump_line(header(surface, q)).encode())
-            relative = os.path.relpath(stream_path.resolve(), Path(checkpoint).resolve().parent)
-            state = State(to_data(surface), list(q), relative, stream_handle.tell(), 0, [list(t) for t in pending])
+            stream_path, relative = stream_location(checkpoint, Path(stream) if stream is not None else stream_path_of(checkpoint))
+            if Path(checkpoint).exists() and not force:
+                raise InputError(f"the checkpoint {checkpoint} exists: resume it (--resume) or replace it (--force)")
+            try:
+                stream_handle = os.fdopen(os.open(stream_path, os.O_RDWR | os.O_CREAT, 0o666), "r+b")
+            except OSError as error:
+                raise InputError(f"cannot write the cone stream {stream_path}: {error.strerror}") from None
+            lock_stream(stream_handle, checkpoint)
+            stream_handle.truncate(0)
+            digest = hashlib.sha256()
+            _append(stream_handle, digest, dump_line(header(surface, q)).encode())
+            data = to_data(surface)
+            state = State(data, list(q), relative, stream_handle.tell(), 0, [list(t) for t in pending])
             state.arithmetic = surface.backend.name
-            _save(checkpoint, state, stream_handle, pending, {}, done, 0.0)
+            state.surface_sha256 = surface_hash(data)
+            _save(checkpoint, state, stream_handle, digest, pending, {}, done, 0.0)
     previous = state.elapsed if state is not None else 0.0
     executor = _Executor(jobs, dask) if (pending or not resume) else _Executor(1, None)
     inflight: dict[Any, list[Any]] = {}
     tasks = 0
     last_save = time.monotonic()
+    interrupted: list[bool] = []
+    previous_handler = None
+    if state is not None and _main_thread():  # Ctrl-C: finish the step, save, then stop
+        previous_handler = signal.signal(signal.SIGINT, lambda *_: interrupted.append(True))
     try:
         while pending or inflight:
+            if interrupted:
+                _save(checkpoint, state, stream_handle, digest, pending, inflight, done, previous + time.perf_counter() - started)
+                raise KeyboardInterrupt(f"the state is saved in {checkpoint}: continue with --resume")
             while pending and len(inflight) < executor.slots:
                 roots = pending.popleft()
                 size = budget or _adaptive_budget(done, executor.slots, checkpoint is not None)
@@ -250,7 +325,7 @@ def run_reverse_search(
                 found, left = future.result()
                 done += len(found)
                 if stream_handle is not None:
-                    stream_handle.write("".join(dump_line(r) for r in found).encode())
+                    _append(stream_handle, digest, "".join(dump_line(r) for r in found).encode())
                 if assemble:
                     records.extend(ConeRecord.from_json(r) for r in found)
                 if left:
@@ -260,19 +335,25 @@ def run_reverse_search(
                 if progress is not None:
                     progress(done, done + sum(len(t) for t in pending) + sum(len(t) for t in inflight.values()))
             if state is not None and (time.monotonic() - last_save >= interval or not (pending or inflight)):
-                _save(checkpoint, state, stream_handle, pending, inflight, done, previous + time.perf_counter() - started)
+                _save(checkpoint, state, stream_handle, digest, pending, inflight, done, previous + time.perf_counter() - started)
                 last_save = time.monotonic()
+    except BaseException:
+        if stream_handle is not None:
+            stream_handle.close()
+        raise
     finally:
+        if previous_handler is not None:
+            signal.signal(signal.SIGINT, previous_handler)
         executor.close()
     seconds = previous + time.perf_counter() - started
     stream = None
     if stream_handle is not None and state is not None:
         if not state.complete:
-            stream_handle.write(dump_line({"end": True, "maximal_cones": done}).encode())
+            _append(stream_handle, digest, dump_line({"end": True, "maximal_cones": done}).encode())
             state.complete = True
-            _save(checkpoint, state, stream_handle, deque(), {}, done, seconds)
+            _save(checkpoint, state, stream_handle, digest, deque(), {}, done, seconds)
         stream_handle.close()
-        stream = Path(checkpoint).parent / state.stream  # type: ignore[arg-type]
+        stream = stream_location(checkpoint, state.stream)[0]  # type: ignore[arg-type]
     result = RunResult(surface, q, done, seconds, tasks, executor.slots, executor.kind, stream=stream, resumed=resume)
     if assemble:
         if resume and stream is not None:
@@ -289,10 +370,27 @@ def _adaptive_budget(done: int, slots: int, checkpointing: bool) -> int:
     return max(8, min(512, done // (4 * slots)))
 
 
-def _save(checkpoint, state: State, handle, pending, inflight, done: int, elapsed: float) -> None:
+def _describe(surface: DecoratedTriangulation) -> str:
+    return f"{surface.num_punctures} punctures, genus {surface.genus}, {surface.num_edges} edges"
+
+
+def _main_thread() -> bool:
+    import threading
+
+    return threading.current_thread() is threading.main_thread()
+
+
+def _append(handle, digest, data: bytes) -> None:
+    """Append to the stream, keeping the running hash of what it holds."""
+    handle.write(data)
+    digest.update(data)
+
+
+def _save(checkpoint, state: State, handle, digest, pending, inflight, done: int, elapsed: float) -> None:
     handle.flush()
     os.fsync(handle.fileno())
     state.stream_bytes = handle.tell()
+    state.stream_sha256 = digest.hexdigest()
     state.cones = done
     state.pending = [list(t) for t in inflight.values()] + [list(t) for t in pending]
     state.elapsed = elapsed
