@@ -30,6 +30,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from ..io.atomic import check_paths
+
+    check_paths({"the spec": args.spec}, {"-o": args.output, "--markdown": args.markdown})
     spec = read_spec(args.spec)
     with args.phases.phase("census", "surfaces") as progress:
         rows = run_census(spec, jobs=args.jobs, progress=progress)

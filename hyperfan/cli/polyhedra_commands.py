@@ -56,6 +56,9 @@ def run_verify(args: argparse.Namespace) -> int:
 
 
 def run_polytopal(args: argparse.Namespace) -> int:
+    from ..io.atomic import check_paths
+
+    check_paths({"the fan file": args.fan}, {"--certificate": args.certificate})
     with args.phases.phase("reading"):
         fan = read_fan(args.fan)
     if args.check:
