@@ -36,6 +36,14 @@ def add_scale_arguments(parser: argparse.ArgumentParser) -> None:
         "(e.g. tcp://host:8786, whose workers have hyperfan installed); needs the extra hyperfan[scale]",
     )
     scale.add_argument(
+        "--dask-tls",
+        action="store_true",
+        help="with --dask (embedded cluster): scheduler and workers talk TLS with a temporary certificate",
+    )
+    scale.add_argument("--tls-ca-file", metavar="FILE", help="with --dask tls://ADDRESS: the cluster's CA certificate (PEM)")
+    scale.add_argument("--tls-cert", metavar="FILE", help="with --dask tls://ADDRESS: this client's certificate (PEM)")
+    scale.add_argument("--tls-key", metavar="FILE", help="with --dask tls://ADDRESS: this client's private key (PEM)")
+    scale.add_argument(
         "--checkpoint",
         metavar="PATH",
         help="keep a checkpoint at PATH; the cones stream to PATH.cones.jsonl while the run goes on "
@@ -74,8 +82,16 @@ def check_scale_paths(args: argparse.Namespace) -> None:
 def uses_scale(args: argparse.Namespace) -> bool:
     return bool(
         args.reverse_search or args.jobs != 1 or args.dask is not None or args.checkpoint or args.resume
-        or args.symmetry or args.orbits
+        or args.symmetry or args.orbits or args.dask_tls or args.tls_ca_file or args.tls_cert or args.tls_key
     )
+
+
+def _security(args: argparse.Namespace):
+    if not (args.dask_tls or args.tls_ca_file or args.tls_cert or args.tls_key):
+        return None
+    from ..secondary.parallel import dask_security
+
+    return dask_security(args.tls_ca_file, args.tls_cert, args.tls_key)
 
 
 def _print(key: str, value: object) -> None:
@@ -83,6 +99,15 @@ def _print(key: str, value: object) -> None:
 
 
 def run_scale(surface, args: argparse.Namespace, phases) -> int:
+    tls_files = (args.tls_ca_file, args.tls_cert, args.tls_key)
+    if (args.dask_tls or any(tls_files)) and args.dask is None:
+        raise InputError("--dask-tls, --tls-ca-file, --tls-cert and --tls-key go with --dask")
+    if args.dask_tls and args.dask not in ("", "local"):
+        raise InputError("--dask-tls is for the embedded cluster (--dask alone); a cluster at ADDRESS needs its own "
+                         "certificates: --dask tls://ADDRESS --tls-ca-file --tls-cert --tls-key")
+    if args.dask_tls and any(tls_files):
+        raise InputError("--dask-tls makes a temporary certificate for an embedded cluster; a cluster's own files "
+                         "(--tls-ca-file, --tls-cert, --tls-key) go with --dask tls://ADDRESS")
     if args.orbits and not args.symmetry:
         raise InputError("--orbits needs --symmetry")
     if args.resume and not args.checkpoint:
@@ -145,6 +170,7 @@ def _run_reverse_search(surface, args: argparse.Namespace, command: str | None, 
             assemble=not stream,
             progress=progress,
             force=args.force,
+            dask_security=_security(args),
         )
     if run.fan is not None:
         with phases.phase("f-vector", "faces", open_ended=True) as progress:

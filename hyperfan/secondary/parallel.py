@@ -42,7 +42,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Optional
 
-from ..errors import InputError
+from ..errors import FormatError, InputError
 from ..surface.formats import from_data, to_data
 from ..surface.triangulation import DecoratedTriangulation
 from .checkpoint import State, check_stream, lock_stream, read_state, stream_location, stream_path_of, surface_hash, write_state
@@ -53,7 +53,7 @@ from .reverse_search import explore_task, root_of
 from .traversal import SurfaceFan
 from ..progress import ProgressCallback
 
-__all__ = ["RunResult", "run_reverse_search", "peak_memory_mib", "available_cores", "worker_start"]
+__all__ = ["RunResult", "run_reverse_search", "peak_memory_mib", "available_cores", "worker_start", "dask_security"]
 
 
 def available_cores() -> int:
@@ -63,6 +63,27 @@ def available_cores() -> int:
         return max(1, len(os.sched_getaffinity(0)))
     except (AttributeError, OSError):
         return max(1, os.cpu_count() or 1)
+
+
+def dask_security(ca_file: str | None = None, cert: str | None = None, key: str | None = None) -> Any:
+    """``distributed``'s TLS settings: with no files, a temporary self-signed certificate for an
+    embedded cluster (``Security.temporary()``, in memory); else the files of a real cluster's
+    CA and of this client's certificate and key, encryption required.  A file that cannot be
+    read is a :class:`FormatError` naming it."""
+    try:
+        from distributed.security import Security
+    except ImportError:
+        raise InputError("--dask needs dask.distributed: pip install 'hyperfan[scale]'") from None
+    if ca_file is None and cert is None and key is None:
+        return Security.temporary()
+    files = (("--tls-ca-file", ca_file), ("--tls-cert", cert), ("--tls-key", key))
+    for option, path in files:
+        if path is None:
+            raise InputError(f"TLS with a cluster's certificates needs {option} too (--tls-ca-file, --tls-cert, --tls-key)")
+    for option, path in files:
+        if not os.path.isfile(path) or not os.access(path, os.R_OK):  # type: ignore[arg-type]
+            raise FormatError(f"cannot read {path} ({option}): no such readable file")
+    return Security(tls_ca_file=ca_file, tls_client_cert=cert, tls_client_key=key, require_encryption=True)
 
 
 def worker_start(master: int) -> None:
@@ -125,7 +146,7 @@ class _DoneFuture:
 class _Executor:
     """submit / wait for the first finished / close, over the three kinds of workers."""
 
-    def __init__(self, jobs: int, dask: str | None):
+    def __init__(self, jobs: int, dask: str | None, security: Any = None):
         self.kind = "serial"
         self.slots = 1
         self._pool: Any = None
@@ -146,10 +167,11 @@ class _Executor:
                     processes=True,
                     dashboard_address=None,
                     silence_logs=logging.ERROR,
+                    **({"security": security, "protocol": "tls://"} if security is not None else {}),
                 )
-                self._client = Client(self._cluster)
+                self._client = Client(self._cluster, **({"security": security} if security is not None else {}))
             else:
-                self._client = Client(dask)
+                self._client = Client(dask, **({"security": security} if security is not None else {}))
             self.slots = max(1, sum(self._client.nthreads().values()))
         elif jobs > 1:
             import multiprocessing
@@ -211,6 +233,7 @@ def run_reverse_search(
     inspect: bool = False,
     progress: ProgressCallback | None = None,
     force: bool = False,
+    dask_security: Any = None,
 ) -> RunResult:
     """The secondary fan by reverse search, serially, on ``jobs`` processes or on Dask.
 
@@ -221,6 +244,8 @@ def run_reverse_search(
     leaves the fan in the stream (``checkpoint`` needed) instead of building a
     :class:`SurfaceFan` in memory.  ``inspect``: census data on intermediate triangulations.
     ``force``: a fresh run may replace an existing checkpoint (else that is an :class:`InputError`).
+    ``dask_security``: a ``distributed.security.Security`` for the Dask scheduler and workers
+    (:func:`dask_security`); an embedded cluster then talks TLS (``tls://``).
 
     Checkpoints are checked as untrusted input (:mod:`hyperfan.secondary.checkpoint`).  A
     Ctrl-C (:class:`KeyboardInterrupt`) during a checkpointed run saves the state (the tasks
@@ -299,7 +324,7 @@ def run_reverse_search(
             state.surface_sha256 = surface_hash(data)
             _save(checkpoint, state, stream_handle, digest, pending, {}, done, 0.0)
     previous = state.elapsed if state is not None else 0.0
-    executor = _Executor(jobs, dask) if (pending or not resume) else _Executor(1, None)
+    executor = _Executor(jobs, dask, dask_security) if (pending or not resume) else _Executor(1, None)
     inflight: dict[Any, list[Any]] = {}
     tasks = 0
     last_save = time.monotonic()
