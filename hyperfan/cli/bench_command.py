@@ -95,6 +95,9 @@ def run_bench(args: argparse.Namespace) -> int:
             raise InputError(f"--output-dir {args.output_dir}: no such folder")
         json_path = json_path or str(Path(args.output_dir) / "backends.json")
         csv_path = csv_path or str(Path(args.output_dir) / "backends.csv")
+    from ..io.atomic import check_paths
+
+    check_paths({f"--surface {name}": name for name in args.surface or []}, {"--json": json_path, "--csv": csv_path})
     for path in (json_path, csv_path):
         check_writable(path)
     repeats = args.repeat or (1 if args.quick else 3)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 from dataclasses import asdict
+from pathlib import Path
 
 from ..secondary.census import format_table, read_spec, run_census
 from ..io.atomic import atomic_write
@@ -34,6 +35,10 @@ def run(args: argparse.Namespace) -> int:
 
     check_paths({"the spec": args.spec}, {"-o": args.output, "--markdown": args.markdown})
     spec = read_spec(args.spec)
+    listed = [e["file"] for e in spec["surfaces"] if isinstance(e, dict) and isinstance(e.get("file"), str)]
+    inputs = {f"the surface file {name} of the spec": name for name in listed}
+    inputs.update({f"the surface file {name} of the spec ": str(Path(spec["_folder"]) / name) for name in listed})
+    check_paths(inputs, {"-o": args.output, "--markdown": args.markdown})
     with args.phases.phase("census", "surfaces") as progress:
         rows = run_census(spec, jobs=args.jobs, progress=progress)
     table = format_table(rows)

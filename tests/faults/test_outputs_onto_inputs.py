@@ -60,3 +60,15 @@ def test_no_command_overwrites_its_input(tmp_path, capsys, command, make, option
     assert status == 2
     assert "does not overwrite its input" in err and source.name in err
     assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == before
+
+
+def test_census_and_bench_do_not_overwrite_the_surfaces_they_read(tmp_path, capsys):
+    surface = _surface(tmp_path)
+    spec = tmp_path / "spec.json"
+    spec.write_text('{"surfaces": [{"file": "surface.json"}]}')
+    before = surface.read_bytes()
+    assert main(["census", str(spec), "-o", str(surface), "--quiet"]) == 2
+    assert "does not overwrite its input" in capsys.readouterr().err
+    assert main(["bench", "--quick", "--surface", str(surface), "--json", str(surface)]) == 2
+    assert "does not overwrite its input" in capsys.readouterr().err
+    assert surface.read_bytes() == before
