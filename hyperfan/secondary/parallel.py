@@ -329,9 +329,8 @@ def run_reverse_search(
     tasks = 0
     last_save = time.monotonic()
     interrupted: list[bool] = []
-    previous_handler = None
-    if state is not None and _main_thread():  # Ctrl-C: finish the step, save, then stop
-        previous_handler = signal.signal(signal.SIGINT, lambda *_: interrupted.append(True))
+    catching = state is not None and _main_thread()  # Ctrl-C: finish the step, save, then stop
+    previous_handler = signal.signal(signal.SIGINT, lambda *_: interrupted.append(True)) if catching else None
     try:
         while pending or inflight:
             if interrupted:
@@ -367,8 +366,8 @@ def run_reverse_search(
             stream_handle.close()
         raise
     finally:
-        if previous_handler is not None:
-            signal.signal(signal.SIGINT, previous_handler)
+        if catching:
+            signal.signal(signal.SIGINT, previous_handler if previous_handler is not None else signal.default_int_handler)
         executor.close()
     seconds = previous + time.perf_counter() - started
     stream = None
