@@ -35,11 +35,6 @@ def add_scale_arguments(parser: argparse.ArgumentParser) -> None:
         help="run on dask.distributed: an embedded local cluster with --jobs workers, or the scheduler at ADDRESS "
         "(e.g. tcp://host:8786, whose workers have hyperfan installed); needs the extra hyperfan[scale]",
     )
-    scale.add_argument(
-        "--dask-tls",
-        action="store_true",
-        help="with --dask (embedded cluster): scheduler and workers talk TLS with a temporary certificate",
-    )
     scale.add_argument("--tls-ca-file", metavar="FILE", help="with --dask tls://ADDRESS: the cluster's CA certificate (PEM)")
     scale.add_argument("--tls-cert", metavar="FILE", help="with --dask tls://ADDRESS: this client's certificate (PEM)")
     scale.add_argument("--tls-key", metavar="FILE", help="with --dask tls://ADDRESS: this client's private key (PEM)")
@@ -82,12 +77,12 @@ def check_scale_paths(args: argparse.Namespace) -> None:
 def uses_scale(args: argparse.Namespace) -> bool:
     return bool(
         args.reverse_search or args.jobs != 1 or args.dask is not None or args.checkpoint or args.resume
-        or args.symmetry or args.orbits or args.dask_tls or args.tls_ca_file or args.tls_cert or args.tls_key
+        or args.symmetry or args.orbits or args.tls_ca_file or args.tls_cert or args.tls_key
     )
 
 
 def _security(args: argparse.Namespace):
-    if not (args.dask_tls or args.tls_ca_file or args.tls_cert or args.tls_key):
+    if not (args.tls_ca_file or args.tls_cert or args.tls_key):
         return None
     from ..secondary.parallel import dask_security
 
@@ -100,14 +95,9 @@ def _print(key: str, value: object) -> None:
 
 def run_scale(surface, args: argparse.Namespace, phases) -> int:
     tls_files = (args.tls_ca_file, args.tls_cert, args.tls_key)
-    if (args.dask_tls or any(tls_files)) and args.dask is None:
-        raise InputError("--dask-tls, --tls-ca-file, --tls-cert and --tls-key go with --dask")
-    if args.dask_tls and args.dask not in ("", "local"):
-        raise InputError("--dask-tls is for the embedded cluster (--dask alone); a cluster at ADDRESS needs its own "
-                         "certificates: --dask tls://ADDRESS --tls-ca-file --tls-cert --tls-key")
-    if args.dask_tls and any(tls_files):
-        raise InputError("--dask-tls makes a temporary certificate for an embedded cluster; a cluster's own files "
-                         "(--tls-ca-file, --tls-cert, --tls-key) go with --dask tls://ADDRESS")
+    if any(tls_files) and args.dask in (None, "", "local"):
+        raise InputError("--tls-ca-file, --tls-cert and --tls-key go with --dask tls://ADDRESS (the embedded cluster "
+                         "of --dask alone listens on this machine only)")
     if args.orbits and not args.symmetry:
         raise InputError("--orbits needs --symmetry")
     if args.resume and not args.checkpoint:

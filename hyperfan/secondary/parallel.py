@@ -65,17 +65,14 @@ def available_cores() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-def dask_security(ca_file: str | None = None, cert: str | None = None, key: str | None = None) -> Any:
-    """``distributed``'s TLS settings: with no files, a temporary self-signed certificate for an
-    embedded cluster (``Security.temporary()``, in memory); else the files of a real cluster's
-    CA and of this client's certificate and key, encryption required.  A file that cannot be
-    read is a :class:`FormatError` naming it."""
+def dask_security(ca_file: str | None, cert: str | None, key: str | None) -> Any:
+    """``distributed``'s TLS settings for a client of a ``tls://`` scheduler: the files of the
+    cluster's CA and of this client's certificate and key (PEM), encryption required.  A
+    missing or unreadable file is an :class:`InputError` naming it."""
     try:
         from distributed.security import Security
     except ImportError:
         raise InputError("--dask needs dask.distributed: pip install 'hyperfan[scale]'") from None
-    if ca_file is None and cert is None and key is None:
-        return Security.temporary()
     files = (("--tls-ca-file", ca_file), ("--tls-cert", cert), ("--tls-key", key))
     for option, path in files:
         if path is None:
@@ -244,8 +241,8 @@ def run_reverse_search(
     leaves the fan in the stream (``checkpoint`` needed) instead of building a
     :class:`SurfaceFan` in memory.  ``inspect``: census data on intermediate triangulations.
     ``force``: a fresh run may replace an existing checkpoint (else that is an :class:`InputError`).
-    ``dask_security``: a ``distributed.security.Security`` for the Dask scheduler and workers
-    (:func:`dask_security`); an embedded cluster then talks TLS (``tls://``).
+    ``dask_security``: a ``distributed.security.Security`` for the client of a Dask scheduler
+    (:func:`dask_security`; an embedded cluster given one talks TLS, ``tls://``).
 
     Checkpoints are checked as untrusted input (:mod:`hyperfan.secondary.checkpoint`).  A
     Ctrl-C (:class:`KeyboardInterrupt`) during a checkpointed run saves the state (the tasks
