@@ -10,6 +10,7 @@ fan, not polytopal), 2 bad input.
 from __future__ import annotations
 
 import argparse
+import gc
 import importlib
 import os
 import sys
@@ -39,9 +40,18 @@ COMMANDS = {
 }
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse's parser, except that its help and usage messages meet a closed pipe like every
+    other output (some Python versions' argparse ignores the error, others raise it)."""
+
+    def _print_message(self, message: str, file=None) -> None:  # type: ignore[override]
+        if message:
+            (file or sys.stderr).write(message)
+
+
 def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     """The parser with every subcommand, or only ``command``'s when it is a known one."""
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="hyperfan",
         description="Exact secondary fans of decorated punctured surfaces and planar point sets.",
     )
@@ -69,6 +79,13 @@ def main(argv: Sequence[str] | None = None, started: float | None = None) -> int
     args.argv = argv  # the command line, as the files a command writes record it
     quiet = getattr(args, "quiet", False)
     args.phases = Phases(sys.stderr, enabled=not quiet and sys.stderr.isatty(), started=started, delay=_progress_delay())
+    # The command line, not the library, sets the process up: no cyclic garbage collection
+    # (a traversal makes no reference cycles and runs 15-40 % faster without the collector's
+    # scans) and no limit on decimal conversions of long integers.  Restored on return.
+    collecting, digits = gc.isenabled(), getattr(sys, "get_int_max_str_digits", int)()  # no limit before 3.10.7
+    gc.disable()
+    if digits:
+        sys.set_int_max_str_digits(0)
     try:
         return int(args.func(args) or 0)
     except InputError as error:
@@ -81,6 +98,11 @@ def main(argv: Sequence[str] | None = None, started: float | None = None) -> int
         said = f": {interrupt}" if str(interrupt) else ""
         print(f"hyperfan {args.command}: interrupted{said}", file=sys.stderr)
         return 130
+    finally:
+        if digits:
+            sys.set_int_max_str_digits(digits)
+        if collecting:
+            gc.enable()
 
 
 CLOSED_PIPE_STATUS = 141  # 128 + SIGPIPE: what the shell reports for a C tool writing into a closed pipe
@@ -110,7 +132,10 @@ def run() -> NoReturn:
     command writes are not affected: they are written before or apart from standard output.
     """
     try:
-        status = main(started=STARTED)
+        try:
+            status = main(started=STARTED)
+        except SystemExit as done:  # argparse's --help and usage errors end this way
+            status = _status_of(done)
         sys.stdout.flush()
     except BrokenPipeError:
         status = _drop_closed_pipe()
@@ -121,6 +146,17 @@ def run() -> NoReturn:
     if threading.active_count() > 1:
         sys.exit(status)
     os._exit(status)
+
+
+def _status_of(done: SystemExit) -> int:
+    """The exit status ``sys.exit(code)`` would give: 0 for ``None``, the number itself, and
+    1 for anything else (which Python prints to standard error first)."""
+    if done.code is None:
+        return 0
+    if isinstance(done.code, int):
+        return done.code
+    print(done.code, file=sys.stderr)
+    return 1
 
 
 def _drop_closed_pipe() -> int:

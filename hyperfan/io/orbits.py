@@ -11,12 +11,12 @@ orbit in the layout of a streamed fan file's cone lines (:mod:`.stream`) plus it
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Any
 
 from .. import __version__
 from ..errors import FormatError, InternalError
+from ..numbers.text import json_dumps
 from ..secondary.orbits import expand_orbits
 from ..secondary.records import ConeRecord
 from ..secondary.traversal import SurfaceFan
@@ -54,7 +54,7 @@ def orbits_to_data(fan: SurfaceFan, command: str | None = None) -> dict[str, Any
 
 def write_orbits(fan: SurfaceFan, path: str | Path, command: str | None = None) -> None:
     """Write the orbits file of a fan traversed by orbits (atomically)."""
-    atomic_write(path, json.dumps(orbits_to_data(fan, command), separators=(",", ":")) + "\n")
+    atomic_write(path, json_dumps(orbits_to_data(fan, command), separators=(",", ":")) + "\n")
 
 
 def fan_from_orbits(data: dict[str, Any], name: str = "<data>") -> SurfaceFan:

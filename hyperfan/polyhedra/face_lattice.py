@@ -20,6 +20,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Iterable
 
+from ..numbers.signs import maximal_masks
 from ..progress import ProgressCallback
 
 __all__ = ["FaceLattice", "bit_indices", "build_face_lattice", "cone_faces", "fan_faces", "fan_f_vector"]
@@ -142,14 +143,21 @@ PROGRESS_STEP = 4096  # faces between two progress reports
 
 
 def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool, progress=None) -> dict[int, int]:
-    """The faces of a fan dimension by dimension (see :func:`fan_faces`); long because it is
-    the hot loop of the f-vector of fans with 10^7 faces, kept in one frame on purpose."""
-    # A face is named by the sorted tuple of its global ray indices and worked on as a mask
-    # over the rays of one cone containing it, its host, whose rays are kept sorted so that the
-    # name of a sub-face is read off its mask.  (Bit masks over all rays as names are quicker on
-    # small fans but take kilobytes each on a fan with 10^4 rays.)  ``visit(face, dim,
-    # children)`` is called on every face (if given); the number of faces of each dimension is
-    # returned.
+    """The top-down walk of :func:`fan_faces` and :func:`fan_f_vector`: ``visit(face, dim,
+    children)`` is called on every face (if given), ``progress(done, known)`` every
+    :data:`PROGRESS_STEP` faces; the number of faces of each dimension is returned.
+
+    A face is named by the sorted tuple of its global ray indices and worked on as a mask
+    over the rays of one cone containing it, its host, whose rays are kept sorted so that the
+    name of a sub-face is read off its mask.  (Bit masks over all rays as names are quicker on
+    small fans but take kilobytes each on a fan with 10^4 rays.)
+
+    Why one long function: this loop runs once per face, 10^7 times on the largest fans (the
+    f-vector of ``hyperfan fan``), and its two cases (a simplicial face drops one ray at a
+    time; any other face takes the maximal intersections with its host's facets) are inlined
+    there, so that no Python call is made per face beyond :func:`maximal_masks` on the
+    non-simplicial ones.
+    """
     hosts: list[tuple[tuple[int, ...], list[int]]] = []  # per host: its sorted global rays, its facets as local masks
     pending: dict[int, dict[tuple[int, ...], tuple[int, int]]] = {}  # dim -> face -> (host, local mask)
     for rays, dim, facets in cones:
@@ -193,16 +201,9 @@ def _walk_faces(cones, bottom_dim: int, lowest: int, visit, with_children: bool,
                         children.append(child)
                     rest ^= low
             else:
-                below: list[int] = []
                 need = dim - 1 - bottom_dim  # a facet of the face spans dim - 1: at least that many rays
                 meets = {m for m in (mask & f for f in facets) if m != mask and m.bit_count() >= need}
-                for c in sorted(meets, key=int.bit_count, reverse=True):
-                    for b in below:
-                        if c & b == c:
-                            break
-                    else:
-                        below.append(c)
-                for c in below:
+                for c in maximal_masks(meets):
                     child = tuple([ids[i] for i in bit_indices(c)])
                     if child not in following:
                         following[child] = (host, c)

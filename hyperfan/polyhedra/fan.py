@@ -45,7 +45,6 @@ from typing import TYPE_CHECKING, Any, Iterable, NamedTuple, Optional, Sequence
 
 from ..cached import cached_property
 from ..errors import InputError
-from ..gc_pause import paused_garbage_collector
 from ..numbers import primitive_integer_vector
 from ..numbers.linalg import canonical_basis, project_orthogonally
 from .cone import Cone
@@ -259,8 +258,7 @@ class Fan:
         indices, with its dimension: each face once, top down from the maximal cones' facets
         (:func:`.face_lattice.fan_faces`).  Meaningful for a valid fan."""
         bottom = self.lineality_dim
-        with paused_garbage_collector():
-            return fan_faces(self._cones_for_faces(), bottom, lowest=bottom + 1)[0]
+        return fan_faces(self._cones_for_faces(), bottom, lowest=bottom + 1)[0]
 
     @cached_property
     def f_vector(self) -> tuple[int, ...]:
@@ -280,8 +278,7 @@ class Fan:
                 counts[dim - bottom - 1] += 1
             result = tuple(counts)
         else:
-            with paused_garbage_collector():
-                by_dim = fan_f_vector(self._cones_for_faces(), bottom, bottom + 1, progress)
+            by_dim = fan_f_vector(self._cones_for_faces(), bottom, bottom + 1, progress)
             result = tuple(by_dim.get(d, 0) for d in range(bottom + 1, self.dim + 1))
         self.__dict__["f_vector"] = result
         return result
@@ -448,6 +445,19 @@ class Fan:
             maximal = [c for c in found if not any(c != d and d.contains(c) for d in found)]
         return Fan.from_cones(maximal)
 
+    def product(self, other: "Fan") -> "Fan":
+        """The product fan in R^(m+n): the cones C x D.  Its rays are this fan's rays (then
+        zeros) followed by ``other``'s (after zeros), so ray ``i`` of ``other`` is ray
+        ``len(self.rays) + i``; maximal cones in the order (C, D), C slowest.  A product of fans
+        with convex supports is polytopal iff both factors are (a polyhedron P x Q, and back:
+        the heights restricted to a slice)."""
+        m, n = self.ambient_dim, other.ambient_dim
+        rays = [*_padded(self.rays, 0, n), *_padded(other.rays, m, 0)]
+        lineality = [*_padded(self.lineality, 0, n), *_padded(other.lineality, m, 0)]
+        shift = len(self.rays)
+        cones = [[*sorted(c), *(shift + r for r in sorted(d))] for c in self.cone_rays for d in other.cone_rays]
+        return Fan(rays, cones, lineality, ambient_dim=m + n)
+
     # -- identity -------------------------------------------------------------------------
 
     @cached_property
@@ -479,3 +489,8 @@ def _separated(a: Cone, b: Cone) -> bool:
             if all(sum(x * y for x, y in zip(normal, r)) <= 0 for r in second.rays):
                 return True
     return False
+
+
+def _padded(vectors: Sequence[IntVector], before: int, after: int) -> list[IntVector]:
+    """The vectors with ``before`` zeros in front and ``after`` zeros behind."""
+    return [(0,) * before + tuple(v) + (0,) * after for v in vectors]

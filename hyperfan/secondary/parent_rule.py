@@ -46,26 +46,20 @@ fan; a failure is an :class:`~hyperfan.errors.InternalError`, never a silently s
 
 from __future__ import annotations
 
-from typing import Iterable, Optional, Sequence
+from typing import Optional, Sequence
 
 from ..errors import InternalError
 from ..numbers import dot
+from ..numbers.signs import perturbed_sign
 from ..polyhedra.cone import Cone
 
 __all__ = ["faces_root", "parent_facet"]
 
 
-def _lex_sign(values: Iterable[int]) -> int:
-    for x in values:
-        if x:
-            return 1 if x > 0 else -1
-    return 0
-
-
 def faces_root(normal: Sequence[int], q: Sequence[int]) -> bool:
     """Whether the facet with inner normal ``normal`` separates its cone from ``q(eps)``, i.e.
     ``normal . q(eps) < 0`` (so the facet may be the cone's parent facet)."""
-    return _lex_sign((dot(normal, q), *normal)) < 0
+    return perturbed_sign(normal, q) < 0
 
 
 def parent_facet(cone: Cone, q: Sequence[int]) -> Optional[int]:
