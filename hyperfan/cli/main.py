@@ -81,11 +81,11 @@ def main(argv: Sequence[str] | None = None, started: float | None = None) -> int
     args.phases = Phases(sys.stderr, enabled=not quiet and sys.stderr.isatty(), started=started, delay=_progress_delay())
     # The command line, not the library, sets the process up: no cyclic garbage collection
     # (a traversal makes no reference cycles and runs 15-40 % faster without the collector's
-    # scans) and no limit on decimal conversions of long integers.  Restored on return.
-    collecting, digits = gc.isenabled(), getattr(sys, "get_int_max_str_digits", int)()  # no limit before 3.10.7
+    # scans); restored on return.  Python's guard against quadratic decimal conversions of
+    # long integers (``sys.set_int_max_str_digits``) stays on: hyperfan's readers and writers
+    # convert long integers through the number layer (:mod:`hyperfan.numbers.text`, FLINT).
+    collecting = gc.isenabled()
     gc.disable()
-    if digits:
-        sys.set_int_max_str_digits(0)
     try:
         return int(args.func(args) or 0)
     except InputError as error:
@@ -99,8 +99,6 @@ def main(argv: Sequence[str] | None = None, started: float | None = None) -> int
         print(f"hyperfan {args.command}: interrupted{said}", file=sys.stderr)
         return 130
     finally:
-        if digits:
-            sys.set_int_max_str_digits(digits)
         if collecting:
             gc.enable()
 

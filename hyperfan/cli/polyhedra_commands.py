@@ -8,6 +8,7 @@ from pathlib import Path
 
 from ..errors import FormatError
 from ..io import atomic_write, read_fan
+from ..numbers.text import json_dumps, json_loads
 from ..polyhedra.polytopal import check_certificate, polytopality
 from ..polyhedra.verify import verify
 from .progress import add_quiet_argument
@@ -49,7 +50,7 @@ def run_verify(args: argparse.Namespace) -> int:
     with args.phases.phase("verify", "checks") as progress:
         report = verify(fan, support=None if support == "none" else support, progress=progress)
     if args.json:
-        print(json.dumps(report.to_data(), indent=1))
+        print(json_dumps(report.to_data(), indent=1))
     else:
         print(report)
     return 0 if report.is_valid else 1
@@ -63,7 +64,7 @@ def run_polytopal(args: argparse.Namespace) -> int:
         fan = read_fan(args.fan)
     if args.check:
         try:
-            data = json.loads(Path(args.check).read_text())
+            data = json_loads(Path(args.check).read_text())
         except OSError as error:
             raise FormatError(f"cannot read {args.check}: {error.strerror}") from None
         except json.JSONDecodeError as error:
@@ -81,6 +82,6 @@ def run_polytopal(args: argparse.Namespace) -> int:
         print(f"{result.reason}:")
         print(result.report)
     if args.certificate:
-        atomic_write(args.certificate, json.dumps(result.certificate_data(), separators=(",", ":")) + "\n")
+        atomic_write(args.certificate, json_dumps(result.certificate_data(), separators=(",", ":")) + "\n")
         print(f"certificate written: {args.certificate}")
     return 0 if result.polytopal else 1

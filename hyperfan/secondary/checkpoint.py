@@ -37,7 +37,6 @@ stream cannot be checked, and a wrong fan reported as a success is worse than a 
 from __future__ import annotations
 
 import hashlib
-import json
 import math
 import os
 from dataclasses import dataclass, field
@@ -98,7 +97,7 @@ class State:
 
 def surface_hash(surface_data: dict[str, Any]) -> str:
     """The SHA-256 (hex) of a surface's data in canonical JSON (sorted keys, no spaces)."""
-    text = json.dumps(surface_data, sort_keys=True, separators=(",", ":"))
+    text = json_dumps(surface_data, sort_keys=True, separators=(",", ":"))
     return hashlib.sha256(text.encode()).hexdigest()
 
 
@@ -176,7 +175,7 @@ def read_state(path: str | Path) -> State:
         if key not in data:
             raise FormatError(f"{path}: the key \"{key}\" is missing")
         if not test(data[key]):
-            raise FormatError(f"{path}: \"{key}\" must be {what}, not {json.dumps(data[key])[:60]}")
+            raise FormatError(f"{path}: \"{key}\" must be {what}, not {json_dumps(data[key])[:60]}")
     if surface_hash(data["surface"]) != data["surface_sha256"]:
         raise FormatError(f"{path}: the surface stored in the checkpoint does not match its surface_sha256 (edited or damaged)")
     return State(

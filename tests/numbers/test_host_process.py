@@ -68,11 +68,50 @@ def test_the_collector_stays_on_during_library_traversals():
     assert seen and all(seen) and gc.isenabled()
 
 
-def test_the_command_line_pauses_the_collector_and_lifts_the_limit_only_while_it_runs(tmp_path, digit_limit):
+def test_the_command_line_pauses_the_collector_only_while_it_runs_and_keeps_the_digit_limit(digit_limit, monkeypatch):
+    """Issue 16: the big-integer guard stays on while a command runs (the CLI no longer lifts it)."""
+    from hyperfan.cli import fan_command
     from hyperfan.cli.main import main
 
+    seen = []
+    original = fan_command.secondary_fan
+
+    def watched(*args, **kwargs):
+        seen.append((sys.get_int_max_str_digits(), gc.isenabled()))
+        return original(*args, **kwargs)
+
+    monkeypatch.setattr(fan_command, "secondary_fan", watched)
     assert main(["fan", "examples/thrice_punctured_sphere.json", "--quiet"]) == 0
+    assert seen == [(4300, False)]
     assert gc.isenabled() and sys.get_int_max_str_digits() == 4300
+
+
+def test_fans_of_more_than_4300_digits_through_the_command_line_with_the_limit_on(tmp_path, digit_limit, capsys):
+    """Issue 16: with Python's guard on, the CLI reads, computes, writes and re-reads fans whose
+    rays have more than 4300 digits: planar points with a 5071-digit coordinate in every fan format, verify and polytopal on the file; a surface with
+    5071-digit lengths, plainly and through a checkpointed, streamed reverse search."""
+    from hyperfan.cli.main import main
+
+    points = tmp_path / "points.txt"
+    points.write_text("".join(f"{format_integer(x)} {format_integer(y)}\n" for x, y in [(0, 0), (HUGE, 0), (0, 1), (1, 1)]))
+    for fmt, name in (("hyperfan", "fan.json"), ("polymake", "fan.poly"), ("gfan", "fan.gfan")):
+        assert main(["planar", str(points), "-o", str(tmp_path / name), "--format", fmt, "--quiet"]) == 0, capsys.readouterr().err
+        fan = read_fan(tmp_path / name)
+        assert max(abs(x) for r in fan.rays for x in r) > 10**4300, fmt
+        assert main(["verify", str(tmp_path / name)]) == 0, fmt
+    assert main(["verify", str(tmp_path / "fan.json"), "--json"]) == 0
+    assert main(["polytopal", str(tmp_path / "fan.json"), "--certificate", str(tmp_path / "cert.json"), "--quiet"]) == 0
+    assert format_integer(HUGE) in (tmp_path / "cert.json").read_text()
+    assert main(["polytopal", str(tmp_path / "fan.json"), "--check", str(tmp_path / "cert.json"), "--quiet"]) == 0
+    assert "Traceback" not in capsys.readouterr().err
+    surface = tmp_path / "surface.json"
+    write_surface(thrice_punctured_sphere([HUGE, 1, HUGE + 2], backend="fraction"), surface)
+    assert main(["fan", str(surface), "-o", str(tmp_path / "s.json"), "--quiet"]) == 0
+    assert main(["fan", str(surface), "--checkpoint", str(tmp_path / "ck"), "-o", str(tmp_path / "s.jsonl"), "--quiet"]) == 0
+    assert main(["fan", str(surface), "--checkpoint", str(tmp_path / "ck"), "--resume", "--quiet"]) == 0
+    assert read_fan(tmp_path / "s.jsonl").fan_cones == read_fan(tmp_path / "s.json").fan_cones
+    assert format_integer(HUGE) in (tmp_path / "ck").read_text()  # the surface inside the checkpoint, in full
+    assert sys.get_int_max_str_digits() == 4300
 
 
 def test_long_integers_as_text_with_the_limit_on(digit_limit):
