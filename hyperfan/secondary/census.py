@@ -183,11 +183,9 @@ def run_census(spec: dict[str, Any], jobs: Optional[int] = None, progress=None) 
             if progress is not None:
                 progress(len(rows), len(payloads))
     else:
-        import multiprocessing
-        from concurrent.futures import ProcessPoolExecutor
+        from .parallel import worker_pool
 
-        context = multiprocessing.get_context("fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn")
-        with ProcessPoolExecutor(max_workers=jobs, mp_context=context) as pool:
+        with worker_pool(jobs) as pool:  # workers ignore Ctrl-C and die with the master
             rows = []
             for row in pool.map(_row_task, payloads):
                 rows.append(row)

@@ -53,7 +53,7 @@ from .reverse_search import explore_task, root_of
 from .traversal import SurfaceFan
 from ..progress import ProgressCallback
 
-__all__ = ["RunResult", "run_reverse_search", "peak_memory_mib", "available_cores", "worker_start", "dask_security"]
+__all__ = ["RunResult", "run_reverse_search", "peak_memory_mib", "available_cores", "worker_pool", "worker_start", "dask_security"]
 
 
 def available_cores() -> int:
@@ -81,6 +81,19 @@ def dask_security(ca_file: str | None, cert: str | None, key: str | None) -> Any
         if not os.path.isfile(path) or not os.access(path, os.R_OK):  # type: ignore[arg-type]
             raise FormatError(f"cannot read {path} ({option}): no such readable file")
     return Security(tls_ca_file=ca_file, tls_client_cert=cert, tls_client_key=key, require_encryption=True)
+
+
+def worker_pool(jobs: int) -> Any:
+    """The pool of ``jobs`` worker processes of every parallel run (reverse search, census):
+    forked where there is fork (no re-import of the caller's main module, so a script
+    without a main guard works, and the master has no threads at this point), each started
+    by :func:`worker_start`."""
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    methods = multiprocessing.get_all_start_methods()
+    context = multiprocessing.get_context("fork" if "fork" in methods else "spawn")
+    return ProcessPoolExecutor(max_workers=jobs, mp_context=context, initializer=worker_start, initargs=(os.getpid(),))
 
 
 def worker_start(master: int) -> None:
@@ -171,18 +184,9 @@ class _Executor:
                 self._client = Client(dask, **({"security": security} if security is not None else {}))
             self.slots = max(1, sum(self._client.nthreads().values()))
         elif jobs > 1:
-            import multiprocessing
-            from concurrent.futures import ProcessPoolExecutor
-
             self.kind = "processes"
             self.slots = jobs
-            # fork where there is one: no re-import of the caller's main module (a script
-            # without a main guard works), and the master has no threads at this point
-            methods = multiprocessing.get_all_start_methods()
-            context = multiprocessing.get_context("fork" if "fork" in methods else "spawn")
-            self._pool = ProcessPoolExecutor(
-                max_workers=jobs, mp_context=context, initializer=worker_start, initargs=(os.getpid(),)
-            )
+            self._pool = worker_pool(jobs)
 
     def submit(self, payload: Any) -> Any:
         if self.kind == "dask":
