@@ -311,3 +311,14 @@ def test_ctrl_c_ends_a_run_with_one_line_and_a_saved_state(tmp_path):
                               "--resume", "--quiet"], cwd=ROOT, env=ENV, capture_output=True, text=True, timeout=120)
     assert resumed.returncode == 0, resumed.stderr
     assert fan_from_stream(stream_path_of(checkpoint)).cone_sets() == secondary_fan(read_surface(SPHERE6)).cone_sets()
+
+
+def test_a_fresh_run_keeps_its_stream_in_the_checkpoints_folder(tmp_path, capsys):
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    status, _, err = _fan(capsys, TETRAHEDRON, "--checkpoint", tmp_path / "a" / "ck", "-o", tmp_path / "b" / "fan.jsonl")
+    assert status == 2 and "one folder" in err
+    assert not any((tmp_path / "a").iterdir()) and not any((tmp_path / "b").iterdir())
+    status, _, err = _fan(capsys, TETRAHEDRON, "--checkpoint", tmp_path / "a" / "ck", "-o", tmp_path / "a" / "fan.jsonl")
+    assert status == 0, err
+    assert read_state(tmp_path / "a" / "ck").stream == "fan.jsonl"
