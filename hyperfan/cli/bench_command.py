@@ -98,6 +98,9 @@ def run_bench(args: argparse.Namespace) -> int:
     if args.output_dir:  # a folder (checked before the command, cli/output_paths.py)
         json_path = json_path or str(Path(args.output_dir) / "backends.json")
         csv_path = csv_path or str(Path(args.output_dir) / "backends.csv")
+    from ..io.atomic import check_paths
+
+    check_paths({f"--surface {name}": name for name in args.surface or []}, {"--json": json_path, "--csv": csv_path})
     for path, option in ((json_path, "--json"), (csv_path, "--csv")):
         check_output_path(path, option)
     repeats = args.repeat or (1 if args.quick else 3)

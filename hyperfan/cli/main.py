@@ -112,11 +112,11 @@ def main(argv: Sequence[str] | None = None, started: float | None = None) -> int
     LIMITS.digits, LIMITS.dimension, LIMITS.cones = args.max_digits, args.max_dim, args.max_cones
     # The command line, not the library, sets the process up: no cyclic garbage collection
     # (a traversal makes no reference cycles and runs 15-40 % faster without the collector's
-    # scans) and no limit on decimal conversions of long integers.  Restored on return.
-    collecting, digits = gc.isenabled(), getattr(sys, "get_int_max_str_digits", int)()  # no limit before 3.10.7
+    # scans); restored on return.  Python's guard against quadratic decimal conversions of
+    # long integers (``sys.set_int_max_str_digits``) stays on: hyperfan's readers and writers
+    # convert long integers through the number layer (:mod:`hyperfan.numbers.text`, FLINT).
+    collecting = gc.isenabled()
     gc.disable()
-    if digits:
-        sys.set_int_max_str_digits(0)
     try:
         check_output_options(args)
         return int(args.func(args) or 0)
@@ -129,8 +129,9 @@ def main(argv: Sequence[str] | None = None, started: float | None = None) -> int
         where = f" {error.filename}" if error.filename else ""
         print(f"hyperfan {args.command}: error:{where} {error.strerror or error}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print(f"hyperfan {args.command}: interrupted", file=sys.stderr)
+    except KeyboardInterrupt as interrupt:
+        said = f": {interrupt}" if str(interrupt) else ""
+        print(f"hyperfan {args.command}: interrupted{said}", file=sys.stderr)
         return 130
     except Exception as error:  # a bug: one line, its own status, never 1
         kind = "" if isinstance(error, HyperfanError) else f"{type(error).__name__}: "
@@ -141,8 +142,6 @@ def main(argv: Sequence[str] | None = None, started: float | None = None) -> int
         return INTERNAL_ERROR_STATUS
     finally:
         LIMITS.digits, LIMITS.dimension, LIMITS.cones = defaults
-        if digits:
-            sys.set_int_max_str_digits(digits)
         if collecting:
             gc.enable()
 

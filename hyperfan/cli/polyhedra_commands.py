@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import argparse
-import json
 
 from ..errors import FormatError
 from ..io import atomic_write, read_fan
+from ..numbers.text import json_dumps
 from ..secondary.checkpoint import read_json
 from ..polyhedra.polytopal import check_certificate, polytopality
 from ..polyhedra.verify import verify
@@ -49,13 +49,16 @@ def run_verify(args: argparse.Namespace) -> int:
     with args.phases.phase("verify", "checks") as progress:
         report = verify(fan, support=None if support == "none" else support, progress=progress)
     if args.json:
-        print(json.dumps(report.to_data(), indent=1))
+        print(json_dumps(report.to_data(), indent=1))
     else:
         print(report)
     return 0 if report.is_valid else 1
 
 
 def run_polytopal(args: argparse.Namespace) -> int:
+    from ..io.atomic import check_paths
+
+    check_paths({"the fan file": args.fan}, {"--certificate": args.certificate})
     with args.phases.phase("reading"):
         fan = read_fan(args.fan)
     if args.check:
@@ -75,6 +78,6 @@ def run_polytopal(args: argparse.Namespace) -> int:
         print(f"{result.reason}:")
         print(result.report)
     if args.certificate:
-        atomic_write(args.certificate, json.dumps(result.certificate_data(), separators=(",", ":")) + "\n")
+        atomic_write(args.certificate, json_dumps(result.certificate_data(), separators=(",", ":")) + "\n")
         print(f"certificate written: {args.certificate}")
     return 0 if result.polytopal else 1
