@@ -37,7 +37,7 @@ _PUBLIC = {
     "PlanarFan": ".planar.fan",
     "PointConfiguration": ".planar.points",
     "planar_fan": ".planar.fan",
-    "library": ".surface.library",
+    "library": ".library",
     "PerturbedWeight": ".surface.delaunay",
     "edge_forms": ".surface.delaunay",
     "flip_to_delaunay": ".surface.delaunay",
@@ -48,10 +48,14 @@ _PUBLIC = {
     "SurfaceFan": ".secondary.traversal",
     "secondary_fan": ".secondary.traversal",
     "triangulation_cone": ".secondary.triangulation_cone",
+    "read_census_spec": ".secondary.census",
+    "run_census": ".secondary.census",
+    "census_table": ".secondary.census",
+    "Session": ".cli.interactive",
 }
 
 # public names defined under another name in their module
-_ALIASES = {"planar_fan": "secondary_fan"}
+_ALIASES = {"planar_fan": "secondary_fan", "read_census_spec": "read_spec", "census_table": "format_table"}
 
 __all__ = sorted(_PUBLIC)
 

@@ -44,7 +44,7 @@ from typing import Any, Callable, Sequence
 from ..numbers import Backend, format_rational, primitive_integer_vector, to_fraction
 from ..polyhedra.cone import Cone
 from ..secondary.traversal import SurfaceFan, secondary_fan
-from ..secondary.triangulation_cone import TriangulationCone
+from ..secondary.triangulation_cone import TriangulationWithCone
 from ..surface.delaunay import edge_forms, flip_to_delaunay, sign_at
 from ..surface.formats import read_surface
 from ..surface.triangulation import DecoratedTriangulation
@@ -218,10 +218,10 @@ def cone_conversion_workload(path: str, through: str) -> Workload:
     n = fan.ambient_dim
     orthant = [tuple(int(i == j) for j in range(n)) for i in range(n)]
 
-    def prepare(backend: Backend) -> list[TriangulationCone]:
-        return [TriangulationCone(t.with_backend(backend)) for t in triangulations]  # forms computed here
+    def prepare(backend: Backend) -> list[TriangulationWithCone]:
+        return [TriangulationWithCone(t.with_backend(backend)) for t in triangulations]  # forms computed here
 
-    def run(cones: list[TriangulationCone]) -> tuple:
+    def run(cones: list[TriangulationWithCone]) -> tuple:
         result = []
         for tc in cones:
             ints = [primitive_integer_vector(f) for f in tc.forms]

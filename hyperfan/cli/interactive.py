@@ -36,7 +36,7 @@ from typing import Callable, TextIO
 
 from ..errors import HyperfanError, InputError
 from ..numbers import format_rational
-from ..secondary.triangulation_cone import TriangulationCone
+from ..secondary.triangulation_cone import TriangulationWithCone
 from ..surface.delaunay import PerturbedWeight, flip_to_delaunay
 from ..surface.formats import FORMATS, read_surface, write_surface
 from ..surface.triangulation import DecoratedTriangulation, half_edge_label
@@ -94,7 +94,7 @@ class Session:
         self.out = out
         self.fan = fan  # FanSection, to name cones
         self.saved = surface  # the surface as last saved (or read): leaving without saving loses the changes
-        self._cone: TriangulationCone | None = None
+        self._cone: TriangulationWithCone | None = None
         self.commands: dict[str, Callable[[list[str]], None]] = {
             "flip": self.cmd_flip,
             "cross": self.cmd_cross,
@@ -111,9 +111,9 @@ class Session:
     # -- state -----------------------------------------------------------------------------
 
     @property
-    def cone(self) -> TriangulationCone:
+    def cone(self) -> TriangulationWithCone:
         if self._cone is None or self._cone.triangulation is not self.current:
-            self._cone = TriangulationCone(self.current)
+            self._cone = TriangulationWithCone(self.current)
         return self._cone
 
     def say(self, text: str = "") -> None:

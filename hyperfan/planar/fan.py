@@ -62,15 +62,18 @@ IntVector = tuple[int, ...]
 
 
 @dataclass
-class QuotientCone:
-    """The cone of a triangulation in quotient coordinates: extreme rays, and per facet the
-    tight rays (indices), the normal in quotient coordinates and the wall it comes from."""
+class QuotientDescription:
+    """What one double description says of a triangulation's cone in quotient coordinates:
+    the extreme rays in the order it found them, and per facet the tight rays (indices into
+    ``rays``), the normal and the wall it comes from.  A working record of the traversal, not
+    a second cone type: :class:`~hyperfan.polyhedra.fan_builder.FanBuilder` turns it into the
+    fan's :class:`~hyperfan.polyhedra.fan.FanCone`."""
 
     rays: list[IntVector]
     facets: list[tuple[frozenset[int], IntVector, Any]]
 
 
-def quotient_cone(config: PointConfiguration, t: Triangulation, method: str = "python") -> QuotientCone:
+def quotient_cone(config: PointConfiguration, t: Triangulation, method: str = "python") -> QuotientDescription:
     """The cone of a regular triangulation in quotient coordinates (see the module docstring);
     :class:`InternalError` if it is not full-dimensional (``t`` is not regular).
 
@@ -84,7 +87,7 @@ def quotient_cone(config: PointConfiguration, t: Triangulation, method: str = "p
     dim = len(free)
     walls = t.walls()
     if dim == 0:
-        return QuotientCone([], [])
+        return QuotientDescription([], [])
     rows: list[IntVector] = []
     row_wall: list[int] = []
     position: dict[IntVector, int] = {}
@@ -111,7 +114,7 @@ def quotient_cone(config: PointConfiguration, t: Triangulation, method: str = "p
     for index, mask in facet_candidates(row_masks, len(rays)):
         tight = frozenset(k for k in range(len(rays)) if mask >> k & 1)
         facets.append((tight, rows[index], walls[row_wall[index]]))
-    return QuotientCone(rays, facets)
+    return QuotientDescription(rays, facets)
 
 
 def _lift(config: PointConfiguration, u: IntVector) -> IntVector:
@@ -208,7 +211,7 @@ def _secondary_fan(config: PointConfiguration, progress: ProgressCallback | None
     builder = FanBuilder()
     found: list[Triangulation] = []
     known: dict[tuple, int] = {}
-    quotient: list[QuotientCone] = []
+    quotient: list[QuotientDescription] = []
     queue: deque[int] = deque()
 
     def discover(t: Triangulation) -> int:
@@ -242,7 +245,7 @@ def _secondary_fan(config: PointConfiguration, progress: ProgressCallback | None
     return _canonical_fan(config, builder, found, quotient, time.perf_counter() - started)
 
 
-def _check_opposite_sides(builder: FanBuilder, quotient: list[QuotientCone]) -> None:
+def _check_opposite_sides(builder: FanBuilder, quotient: list[QuotientDescription]) -> None:
     """The rays of the other cone at a facet that are not on the facet are strictly on its
     far side."""
     rays_by_id = [None] * len(builder.ray_index)

@@ -34,7 +34,7 @@ from ..surface.formats import from_data, read_surface, to_data
 from ..surface.triangulation import DecoratedTriangulation
 from .checkpoint import read_json
 from .reverse_search import triangulation_fingerprint
-from .triangulation_cone import TriangulationCone
+from .triangulation_cone import TriangulationWithCone
 
 __all__ = ["CensusRow", "read_spec", "surfaces_of", "census_row", "run_census", "format_table"]
 
@@ -125,7 +125,7 @@ def census_row(name: str, decoration: str, surface: DecoratedTriangulation, poly
     run = run_reverse_search(surface, inspect=True)
     fan = run.fan
     met: dict[str, int] = {}
-    start = TriangulationCone(surface)
+    start = TriangulationWithCone(surface)
     if not start.cone.is_full_dimensional:
         met[triangulation_fingerprint(surface)] = start.cone.dim
     for record in run.records:

@@ -32,7 +32,7 @@ from .assembly import assemble_fan
 from .isometries import IsometryGroup, Permutation, act, closure, isometry_group, rename_punctures
 from .records import ConeRecord
 from .traversal import SurfaceFan, first_maximal_cone
-from .triangulation_cone import TriangulationCone
+from .triangulation_cone import TriangulationWithCone
 
 __all__ = ["Orbits", "symmetric_fan", "expand_orbits", "orbit_records", "image_record", "cycles_text"]
 
@@ -78,7 +78,7 @@ def cycles_text(sigma: Permutation) -> str:
     return "".join(out) or "()"
 
 
-def _record_of(tc: TriangulationCone, flips: dict[int, tuple[int, ...]]) -> ConeRecord:
+def _record_of(tc: TriangulationWithCone, flips: dict[int, tuple[int, ...]]) -> ConeRecord:
     cone = tc.cone
     facets = []
     for i, normal in enumerate(cone.facets):
@@ -120,14 +120,14 @@ def symmetric_fan(
     started = time.perf_counter()
     group = group or isometry_group(surface)
     perms = group.permutations
-    start = TriangulationCone(first_maximal_cone(surface))
+    start = TriangulationWithCone(first_maximal_cone(surface))
     if not start.cone.is_full_dimensional:
         raise InternalError("the perturbed flip algorithm from (1,...,1) ended at a cone that is not full-dimensional")
     builder = FanBuilder()
-    reps: list[tuple[TriangulationCone, int]] = []  # representative, its index in the builder
+    reps: list[tuple[TriangulationWithCone, int]] = []  # representative, its index in the builder
     sizes: list[int] = []
 
-    def discover(tc: TriangulationCone) -> None:
+    def discover(tc: TriangulationWithCone) -> None:
         rays, incidences = tc.cone.rays, tc.cone.facet_incidences
         first = len(builder)
         members = 0

@@ -39,7 +39,7 @@ from .assembly import assemble_fan
 from .parent_rule import faces_root, parent_facet
 from .records import ConeRecord
 from .traversal import SurfaceFan, first_maximal_cone
-from .triangulation_cone import TriangulationCone
+from .triangulation_cone import TriangulationWithCone
 from ..progress import ProgressCallback
 
 __all__ = ["root_of", "expand", "explore", "explore_task", "reverse_search_fan", "triangulation_fingerprint"]
@@ -47,9 +47,9 @@ __all__ = ["root_of", "expand", "explore", "explore_task", "reverse_search_fan",
 IntVector = tuple[int, ...]
 
 
-def root_of(surface: DecoratedTriangulation) -> tuple[TriangulationCone, IntVector]:
+def root_of(surface: DecoratedTriangulation) -> tuple[TriangulationWithCone, IntVector]:
     """The root cone (as in the plain traversal) and ``q``, the sum of its primitive rays."""
-    root = TriangulationCone(first_maximal_cone(surface))
+    root = TriangulationWithCone(first_maximal_cone(surface))
     if not root.cone.is_full_dimensional:
         raise InternalError("the perturbed flip algorithm from (1,...,1) ended at a cone that is not full-dimensional")
     return root, root.cone.relative_interior_point()
@@ -59,7 +59,7 @@ def triangulation_fingerprint(t: DecoratedTriangulation) -> str:
     """A label-free fingerprint of a decorated triangulation: its primitive integer edge forms
     with their lengths, sorted.  (Edges are arcs; an arc's form and length do not depend on
     how the edges are labelled.)"""
-    tc = TriangulationCone(t)
+    tc = TriangulationWithCone(t)
     pairs = sorted(
         (form, str(length)) for form, length in zip(tc.integer_forms, t.lengths)
     )
@@ -71,15 +71,15 @@ def _intermediates(start: DecoratedTriangulation, flips: Sequence[int]) -> list[
     current = start
     for e in flips[:-1]:
         current = current.flip(e)
-        cone = TriangulationCone(current).cone
+        cone = TriangulationWithCone(current).cone
         if not cone.is_full_dimensional:
             found.append((triangulation_fingerprint(current), cone.dim))
     return found
 
 
 def expand(
-    tc: TriangulationCone, q: IntVector, inspect: bool = False
-) -> tuple[ConeRecord, list[TriangulationCone]]:
+    tc: TriangulationWithCone, q: IntVector, inspect: bool = False
+) -> tuple[ConeRecord, list[TriangulationWithCone]]:
     """The record of maximal cone ``tc`` and its children in the reverse-search tree.
 
     Every interior facet that does not face ``q`` is crossed (perturbed flip algorithm, as in
@@ -118,7 +118,7 @@ Task = list[dict[str, Any]]  # roots of subtrees still to walk, as hyperfan surf
 
 
 def explore(
-    roots: Sequence[TriangulationCone | dict[str, Any]],
+    roots: Sequence[TriangulationWithCone | dict[str, Any]],
     q: Sequence[int],
     budget: int | None = None,
     inspect: bool = False,
@@ -132,7 +132,7 @@ def explore(
     once.
     """
     q = tuple(q)
-    stack = [r if isinstance(r, TriangulationCone) else TriangulationCone(from_data(r, backend)) for r in reversed(roots)]
+    stack = [r if isinstance(r, TriangulationWithCone) else TriangulationWithCone(from_data(r, backend)) for r in reversed(roots)]
     records = []
     while stack and (budget is None or len(records) < budget):
         tc = stack.pop()

@@ -32,7 +32,7 @@ from ..polyhedra.fan import Fan, FanCone, FanFacet
 from ..polyhedra.fan_builder import FanBuilder
 from ..surface.delaunay import PerturbedWeight, flip_to_delaunay
 from ..surface.triangulation import DecoratedTriangulation, half_edge_label
-from .triangulation_cone import TriangulationCone
+from .triangulation_cone import TriangulationWithCone
 from ..progress import ProgressCallback
 
 __all__ = ["SurfaceFan", "secondary_fan", "first_maximal_cone", "epstein_penner_cells"]
@@ -119,7 +119,7 @@ class SurfaceFan(Fan):
         if any(x < 0 for x in weight) or not any(weight):
             return None
         t, _ = flip_to_delaunay(self.surface, PerturbedWeight(weight))
-        index = self._index_of_cone.get(TriangulationCone(t).cone.key)
+        index = self._index_of_cone.get(TriangulationWithCone(t).cone.key)
         if index is None:
             raise InternalError("the flip algorithm ended at a cone that is not a maximal cone of the fan")
         return index
@@ -192,15 +192,15 @@ def secondary_fan(
 
 def _secondary_fan(surface: DecoratedTriangulation, progress: ProgressCallback | None, cross_every_facet: bool) -> SurfaceFan:
     started = time.perf_counter()
-    start = TriangulationCone(first_maximal_cone(surface))
+    start = TriangulationWithCone(first_maximal_cone(surface))
     if not start.cone.is_full_dimensional:
         raise InternalError("the perturbed flip algorithm from (1,...,1) ended at a cone that is not full-dimensional")
     builder = FanBuilder()
     owners, facet_keys = builder.owners, builder.facet_keys
-    found: list[TriangulationCone] = []
+    found: list[TriangulationWithCone] = []
     queue: deque[int] = deque()
 
-    def discover(tc: TriangulationCone) -> int:
+    def discover(tc: TriangulationWithCone) -> int:
         found.append(tc)
         queue.append(builder.add_masks(tc.cone.rays, tc.cone.facet_masks))
         return len(found) - 1

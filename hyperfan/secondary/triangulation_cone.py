@@ -24,11 +24,12 @@ from ..polyhedra.face_lattice import bit_indices
 from ..surface.delaunay import PerturbedWeight, delaunay_with_integer_forms, edge_forms, integer_edge_forms
 from ..surface.triangulation import DecoratedTriangulation
 
-__all__ = ["TriangulationCone", "triangulation_cone"]
+__all__ = ["TriangulationWithCone", "triangulation_cone"]
 
 
-class TriangulationCone:
-    """A triangulation together with its cone and its edge forms."""
+class TriangulationWithCone:
+    """A decorated triangulation together with its cone (a :class:`~hyperfan.polyhedra.cone.Cone`)
+    and its edge forms: the traversal's working object, not a second cone type."""
 
     def __init__(self, triangulation: DecoratedTriangulation, integer_forms: tuple | None = None):
         # ``integer_forms``: the triangulation's :attr:`integer_forms` if already known (the
@@ -96,7 +97,7 @@ class TriangulationCone:
         for derived in ("forms", "integer_forms", "_cone_and_edge_masks", "edge_masks"):
             self.__dict__.pop(derived, None)  # recomputed from the triangulation if asked for again
 
-    def cross(self, index: int) -> tuple["TriangulationCone", list[int]]:
+    def cross(self, index: int) -> tuple["TriangulationWithCone", list[int]]:
         """The maximal cone across facet ``index`` and the flips that lead to its triangulation:
         the perturbed flip algorithm from the facet's interior point, pushed off it to the far
         side (mathematics.md).  Checked: the cone reached is full-dimensional, on the far side,
@@ -106,7 +107,7 @@ class TriangulationCone:
         crossed, flips, forms = delaunay_with_integer_forms(
             self.triangulation, PerturbedWeight(cone.facet_interior_point(index), tuple(-x for x in normal)), forms=self.integer_forms
         )
-        other = TriangulationCone(crossed, forms)
+        other = TriangulationWithCone(crossed, forms)
         _check_neighbour(cone, index, other.cone)
         return other, flips
 
@@ -131,6 +132,6 @@ def _check_neighbour(cone: Cone, facet: int, other: Cone) -> None:
         raise InternalError("the cone across a facet is not on the facet's far side")
 
 
-def triangulation_cone(triangulation: DecoratedTriangulation) -> TriangulationCone:
+def triangulation_cone(triangulation: DecoratedTriangulation) -> TriangulationWithCone:
     """The cone of ``triangulation`` (see the module docstring)."""
-    return TriangulationCone(triangulation)
+    return TriangulationWithCone(triangulation)

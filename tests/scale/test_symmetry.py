@@ -11,7 +11,7 @@ from hyperfan.io.orbits import fan_from_orbits, orbits_to_data
 from hyperfan.secondary.isometries import act, epstein_penner_decomposition, isometry_group, rename_punctures
 from hyperfan.secondary.orbits import symmetric_fan
 from hyperfan.secondary.traversal import secondary_fan
-from hyperfan.secondary.triangulation_cone import TriangulationCone
+from hyperfan.secondary.triangulation_cone import TriangulationWithCone
 from hyperfan.surface import library
 from hyperfan.surface.formats import read_surface
 
@@ -69,7 +69,7 @@ def test_every_permutation_maps_the_fan_to_itself_and_moves_triangulations(name)
         assert {frozenset(act(sigma, r) for r in c) for c in cones} == cones
     for c in fan.fan_cones[:: max(1, len(fan.maximal_cones) // 5)]:
         for sigma in group.generators():
-            moved = TriangulationCone(rename_punctures(c.triangulation, sigma)).cone
+            moved = TriangulationWithCone(rename_punctures(c.triangulation, sigma)).cone
             assert set(moved.rays) == {act(sigma, r) for r in c.cone.rays}
 
 
@@ -94,7 +94,7 @@ def test_orbit_representatives_expand_to_the_full_fan():
     back = parse_fan(json.dumps(data))
     assert back == plain and back.source_format == "orbits" and back.orbits.permutations == fan.orbits.permutations
     for c in back.fan_cones[::7]:  # each member's triangulation (the representative's, moved) is Delaunay on it
-        assert TriangulationCone(c.triangulation).cone == c.cone
+        assert TriangulationWithCone(c.triangulation).cone == c.cone
 
 
 @pytest.mark.parametrize("name", [n for n in STANDARD if "6 punctures" not in n])
