@@ -47,6 +47,7 @@ from ..cached import cached_property
 from ..errors import InputError
 from ..numbers import primitive_integer_vector
 from ..numbers.linalg import canonical_basis, project_orthogonally
+from ..numbers.text import format_vectors
 from .cone import Cone
 from .face_lattice import FaceLattice, build_face_lattice, fan_f_vector, fan_faces
 
@@ -459,10 +460,13 @@ class Fan:
         return hash(self.key)
 
     def __repr__(self) -> str:
+        # pastes back (tests/polyhedra/test_reprs.py); long integers through the number layer
         cones = [sorted(c) for c in self.cone_rays]
-        rays = [list(r) for r in self.rays]
+        rays = format_vectors(self.rays)
         if self.lineality:
-            return f"Fan({rays}, {cones}, lineality={[list(v) for v in self.lineality]})"
+            return f"Fan({rays}, {cones}, lineality={format_vectors(self.lineality)})"
+        if not self.rays:
+            return f"Fan({rays}, {cones}, ambient_dim={self.ambient_dim})"
         return f"Fan({rays}, {cones})"
 
 

@@ -76,8 +76,9 @@ class DecoratedTriangulation:
 
     Immutable and hashable; ``==`` compares the labelled triangulation (faces up to rotation
     and order), the lengths and the puncture numbering.  Build one with
-    :meth:`from_string` or from a list of faces; ``check=True`` (the default) validates the
-    input and names the first problem it finds.
+    :meth:`from_string` or from a list of faces (or their cycle notation, as the ``repr``
+    writes it); ``check=True`` (the default) validates the input and names the first problem
+    it finds.
     """
 
     __slots__ = ("num_edges", "faces", "lengths", "backend", "_next", "_face", "_tail", "__dict__")
@@ -91,7 +92,7 @@ class DecoratedTriangulation:
         check: bool = True,
     ):
         self.backend = get_backend(backend)
-        faces = [tuple(f) for f in faces]
+        faces = [tuple(f) for f in (parse_cycles(faces) if isinstance(faces, str) else faces)]
         if check:
             num_edges = _check_faces(faces)
         else:

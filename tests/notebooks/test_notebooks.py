@@ -7,6 +7,8 @@ states).  Needs the ``notebook`` extra (nbclient, ipykernel); under CI a missing
 
 from __future__ import annotations
 
+import ast
+import importlib
 import json
 import re
 import sys
@@ -80,34 +82,86 @@ def check_each_figure_shown_once(name: str, notebook) -> None:
             seen[image] = index
 
 
-# modules a notebook may import from: the package and its documented public modules
-PUBLIC_MODULES = {"hyperfan", "hyperfan.plot", "hyperfan.surface.library", "hyperfan.secondary.census",
-                  "hyperfan.cli.interactive"}  # fmt: skip
+# The modules the docs call public (docs/architecture.md, "Public names").
+PUBLIC_MODULES = ("hyperfan", "hyperfan.library", "hyperfan.io", "hyperfan.plot", "hyperfan.planar")
 
 
-def code_of(path: Path) -> str:
+def notebook_code(path: Path) -> str:
     cells = json.loads(path.read_text())["cells"]
-    return "\n".join("".join(c["source"]) for c in cells if c["cell_type"] == "code")
+    lines = []
+    for cell in cells:
+        if cell["cell_type"] == "code":
+            source = "".join(cell["source"])
+            # IPython's magics and shell escapes are not Python
+            lines.extend(line for line in source.splitlines() if not line.lstrip().startswith(("%", "!")))
+    return "\n".join(lines)
+
+
+def public_names(module: str) -> set[str]:
+    return set(importlib.import_module(module).__all__)
+
+
+def private_uses(code: str) -> list[str]:
+    """What a piece of notebook code takes from hyperfan that the docs do not call public:
+    an import from another module, a name its module does not export, an attribute ``_x``."""
+    problems = []
+    for node in ast.walk(ast.parse(code)):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                if alias.name.split(".")[0] == "hyperfan" and alias.name not in PUBLIC_MODULES:
+                    problems.append(f"import {alias.name}")
+        elif isinstance(node, ast.ImportFrom) and node.module and node.module.split(".")[0] == "hyperfan":
+            if node.module not in PUBLIC_MODULES:
+                problems.append(f"from {node.module}")
+                continue
+            for alias in node.names:
+                if alias.name != "*" and alias.name not in public_names(node.module):
+                    problems.append(f"from {node.module} import {alias.name}")
+        elif isinstance(node, ast.Attribute):
+            if node.attr.startswith("_") and not (node.attr.startswith("__") and node.attr.endswith("__")):
+                problems.append(f"attribute {node.attr}")
+            if isinstance(node.value, ast.Name) and node.value.id == "hyperfan" and node.attr not in public_names("hyperfan"):
+                problems.append(f"hyperfan.{node.attr}")
+        elif isinstance(node, ast.Name) and node.id.startswith("_") and node.id != "_" and not node.id.startswith("__"):
+            problems.append(f"name {node.id}")
+    return problems
 
 
 @pytest.mark.parametrize("name", sorted(p.name for p in NOTEBOOKS.glob("*.ipynb")))
 def test_notebooks_use_only_public_names(name):
-    """No private names (``_x``), and nothing from a deeper module that ``hyperfan`` or
-    ``hyperfan.plot`` offers (issue 13)."""
-    import hyperfan
-    import hyperfan.plot
+    """Nothing private, and only from the modules the docs call public (issues 13, 14)."""
+    assert private_uses(notebook_code(NOTEBOOKS / name)) == []
 
-    code = code_of(NOTEBOOKS / name)
-    assert not re.findall(r"\b_[a-z]\w*", code.replace("__", "")), "a private name"
-    public = set(hyperfan.__all__) | set(hyperfan.plot.__all__)
-    for module, names in re.findall(r"^\s*from (hyperfan[\w.]*) import ([\w, *]+)", code, re.M):
-        assert module in PUBLIC_MODULES, f"{name} imports from {module}"
-        if module not in ("hyperfan", "hyperfan.plot"):
-            offered = {n.strip() for n in names.split(",")} & public
-            assert not offered, f"{name} imports {offered} from {module}; hyperfan or hyperfan.plot has them"
-    for dotted in re.findall(r"\bhyperfan((?:\.\w+)+)", code):
-        first = dotted.split(".")[1]
-        assert first in public or first in ("library", "plot", "secondary", "cli", "surface"), f"hyperfan{dotted}"
+
+def test_the_public_names_check_catches_private_and_internal_names():
+    code = (
+        "import hyperfan\nfrom hyperfan.secondary.census import run_census\nimport hyperfan.cli.interactive\n"
+        "from hyperfan.plot import _private\nx = hyperfan.secondary\ny = fan._cones\nfrom hyperfan import Session\n"
+        "from hyperfan.library import *\nz = _hidden\n"
+    )
+    assert private_uses(code) == [
+        "from hyperfan.secondary.census",
+        "import hyperfan.cli.interactive",
+        "from hyperfan.plot import _private",
+        "hyperfan.secondary",
+        "attribute _cones",
+        "name _hidden",
+    ]
+
+
+def test_the_public_modules_export_what_they_promise():
+    import hyperfan
+
+    for module in PUBLIC_MODULES:
+        names = public_names(module)
+        assert names and not any(n.startswith("_") for n in names), module
+        for name in names:
+            assert getattr(importlib.import_module(module), name) is not None, (module, name)
+    assert hyperfan.Session.__module__ == "hyperfan.cli.interactive"
+    assert hyperfan.run_census.__module__ == "hyperfan.secondary.census"
+    from hyperfan.library import hexagonal_torus
+
+    assert hyperfan.library.hexagonal_torus is hexagonal_torus
 
 
 def test_the_kernel_is_this_interpreter(kernel):
