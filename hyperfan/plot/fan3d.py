@@ -11,6 +11,7 @@ need several flips are drawn unshrunk in translucent red (a legend entry of thei
 
 from __future__ import annotations
 
+import textwrap
 from pathlib import Path
 from typing import Any
 
@@ -40,10 +41,7 @@ def fan_3d_figure(fan: Any, shrink: float = 0.8, title: str | None = None) -> An
         local = {r: j for j, r in enumerate(poly.rays)}
         xyz = [[centre[k] + shrink * (points[r][k] - centre[k]) for k in range(3)] for r in poly.rays]
         triangles = [(local[f[0]], local[b], local[c]) for f in poly.faces for b, c in zip(f[1:-1], f[2:])]
-        hover = (
-            f"cone {poly.label}<br>rays: " + ", ".join(str(list(data.rays[r])) for r in poly.rays)
-            + "<br>" + data.triangulation_text(poly.cone)
-        )
+        hover = _hover_text(data, poly)
         colour = PALETTE[colours[poly.cone] % len(PALETTE)]
         traces.append(
             go.Mesh3d(
@@ -100,14 +98,19 @@ def fan_3d_figure(fan: Any, shrink: float = 0.8, title: str | None = None) -> An
     traces.append(
         go.Scatter3d(
             x=[1.12 * v[0] for v in TETRAHEDRON], y=[1.12 * v[1] for v in TETRAHEDRON], z=[1.12 * v[2] for v in TETRAHEDRON],
-            mode="text", text=[f"w{v}" for v in range(4)], textfont=dict(size=16), name="punctures", hoverinfo="skip",
+            mode="text", text=data.corner_names, textfont=dict(size=16), name="punctures", hoverinfo="skip",
         )
     )
-    heading = title or f"{len(polytopes)} maximal cones, section by w0+w1+w2+w3 = 1 (cones shrunk by {shrink})"
+    where = data.section_text()
+    heading = title or (f"{len(polytopes)} maximal cones met by the section {where} of the fan in R^{data.cut.original.ambient_dim}"
+                        if where else f"{len(polytopes)} maximal cones, section by w0+w1+w2+w3 = 1") + f" (cones shrunk by {shrink})"
     layout = go.Layout(
         title=dict(text=heading, font=dict(size=14)),
         scene=dict(xaxis=dict(visible=False), yaxis=dict(visible=False), zaxis=dict(visible=False), aspectmode="data"),
-        legend=dict(itemclick="toggle", itemdoubleclick="toggleothers"),
+        # a long legend scrolls inside the window (plotly.js gives it a scroll bar)
+        legend=dict(itemclick="toggle", itemdoubleclick="toggleothers", yanchor="top", y=1.0, font=dict(size=11),
+                    title=dict(text="cones (click: hide, double click: only)")),
+        autosize=True,
         margin=dict(l=0, r=0, t=40, b=0),
         paper_bgcolor="white",
     )
@@ -119,5 +122,27 @@ def write_fan_html(fan: Any, path: str | Path, shrink: float = 0.8, title: str |
     figure = fan_3d_figure(fan, shrink=shrink, title=title)
     from ..io.atomic import atomic_write
 
-    atomic_write(path, figure.to_html(include_plotlyjs=True, full_html=True, include_mathjax=False))
+    page = figure.to_html(include_plotlyjs=True, full_html=True, include_mathjax=False, default_width="100%",
+                          default_height="100vh", config={"responsive": True, "displaylogo": False})
+    # the view fills the window: the page and the plot's container take its whole height
+    page = page.replace("<head>", "<head><style>html, body {height: 100%; margin: 0; overflow: hidden;}"
+                        " body > div {height: 100%;}</style>", 1)
+    atomic_write(path, page)
     return figure
+
+
+def _hover_text(data: FanSection, poly: Any) -> str:
+    """What hovering over a cone shows: its name, rays, triangulation and the flips across
+    each of its facets to the cone on the other side."""
+    lines = [f"<b>cone {poly.label}</b>", "rays: " + ", ".join(str(list(data.rays[r])) for r in poly.rays)]
+    if data.cut is not None:
+        lines.append("(rays of the section, in " + ", ".join(data.corner_names) + ")")
+    lines.extend(textwrap.wrap(data.triangulation_text(poly.cone), 90))
+    crossings = []
+    for facet in data.cones[poly.cone].facets:
+        if facet.neighbour is not None:
+            crossings.append(f"{data.labels[facet.neighbour]}: {data.flips_across(facet)}" if data.surface is not None
+                             or data.planar else data.labels[facet.neighbour])
+    if crossings:
+        lines.append("flips to the neighbours: " + ", ".join(sorted(crossings)))
+    return "<br>".join(lines)

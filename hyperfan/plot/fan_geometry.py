@@ -144,7 +144,13 @@ class FanSection:
 
     def __init__(self, fan: Any):
         from ..polyhedra.fan import Fan
+        from ..polyhedra.section import CoordinateSection
 
+        self.cut: CoordinateSection | None = None  # the section by fixed coordinates drawn, if any
+        if isinstance(fan, CoordinateSection):  # drawn as a fan of the free coordinates
+            self.cut = fan
+            self.original = FanSection(fan.original)
+            fan = fan.fan
         if not isinstance(fan, Fan):
             raise TypeError(f"the pictures draw a Fan (hyperfan.read_fan reads one from a file), not {type(fan).__name__}")
         self.fan = fan
@@ -158,6 +164,19 @@ class FanSection:
 
         self.planar: bool = isinstance(fan, PlanarFan) or bool(fan.lineality)
         self.labels = cone_letters(len(self.cones))
+        # the coordinates the corners of the simplex stand for (w0, w1, ...)
+        self.corner_names = [f"w{i}" for i in range(self.ambient_dim)]
+        if self.cut is not None:
+            self.surface = self.original.surface
+            self.planar = self.original.planar
+            self.labels = [self.original.labels[i] for i in self.cut.cones]
+            self.corner_names = [f"w{i}" for i in self.cut.free]
+
+    def section_text(self) -> str:
+        """What the section fixes ("w4 = 1/5, w5 = 1/5"), empty for a fan drawn whole."""
+        if self.cut is None:
+            return ""
+        return ", ".join(f"w{j} = {c}" for j, c in sorted(self.cut.fixed.items()))
 
     @property
     def f_vector(self) -> tuple[int, ...]:
@@ -210,6 +229,47 @@ class FanSection:
             if len(cones) == 2:
                 edges.append((cones[0], cones[1], max(self.flips_across(f) for _, f in sides)))
         return sorted(edges)
+
+    def noncommuting_facets(self) -> set[frozenset[int]]:
+        """The interior facets (as sets of rays) whose flips do not commute (thesis, 5.2):
+        asked of the surface fan, or of the fan a section cuts (through the facets the
+        section's facets lie in); empty for other fans."""
+        if self.cut is not None:
+            found = self.original.noncommuting_facets()
+            return {record.rays for k, cone in enumerate(self.cones) for record, whole in zip(cone.facets, self.cut.facets[k])
+                    if whole in found and record.neighbour is not None}
+        ask = getattr(self.fan, "facets_with_noncommuting_flips", None)
+        return set(ask()) if ask is not None else set()
+
+    def cone_orbits(self) -> list[int]:
+        """For each maximal cone, the index of its orbit under the symmetries of the fan: the
+        permutations of the punctures by the surface's isometries (those of the orbit traversal
+        when it was one), acting on the rays; every cone its own orbit for other fans.  Orbits
+        are numbered by their first cone."""
+        count = len(self.cones)
+        group = []
+        if self.cut is None and self.surface is not None:
+            orbits = getattr(self.fan, "orbits", None)
+            if orbits is not None:
+                group = list(orbits.permutations)
+            else:
+                from ..secondary.isometries import isometry_group
+
+                group = isometry_group(self.surface).permutations
+        if not group:
+            return list(range(count))
+        from ..secondary.isometries import act
+
+        index = {r: i for i, r in enumerate(self.rays)}
+        of_rays = {frozenset(c.ray_indices): k for k, c in enumerate(self.cones)}
+        orbit = [-1] * count
+        for k, cone in enumerate(self.cones):
+            if orbit[k] >= 0:
+                continue
+            for sigma in group:
+                image = frozenset(index[act(sigma, self.rays[r])] for r in cone.ray_indices)
+                orbit[of_rays[image]] = k
+        return orbit
 
     def triangulation_text(self, cone: int) -> str:
         tri = self.cones[cone].triangulation

@@ -101,6 +101,7 @@ def plot_fan(
     triangulations: bool = False,
     face: int | str = 3,
     title: str | None = None,
+    graph: str | None = None,
 ) -> FanPicture:
     """Draw the fan (a SurfaceFan, fan-file data or path) as described in the module docstring.
 
@@ -108,8 +109,13 @@ def plot_fan(
     ``"several"`` for those needing more than one, ``"none"``).  ``labels``: letter the
     cones.  ``triangulations``: add the key of the cones' triangulations (n = 3 and the dual
     graph).  ``face``: the puncture whose opposite face the n = 4 picture projects onto, or
-    ``"all"``.  ``output``: write the picture (png, svg or pdf, by the suffix).
+    ``"all"``.  ``graph``: ``"dual"`` or ``"orbits"`` draws that graph of the maximal cones
+    (:mod:`.graphs`) whatever the dimension.  ``fan`` may also be a section by fixed coordinates
+    (:func:`hyperfan.polyhedra.section.fan_section`), drawn like a fan of its free coordinates.
+    ``output``: write the picture (png, svg or pdf, by the suffix).
     """
+    if graph not in (None, "dual", "orbits"):
+        raise ValueError(f"graph must be 'dual' or 'orbits', not {graph!r}")
     if flips not in ("all", "several", "none"):
         raise ValueError(f"flips must be 'all', 'several' or 'none', not {flips!r}")
     data = FanSection.coerce(fan)
@@ -117,7 +123,11 @@ def plot_fan(
         flips = "none"  # a plain fan in the orthant: its facets know no flips
     n = data.ambient_dim
     heading = _title(data) if title is None else title
-    if data.planar:  # its cones live modulo the lineality space: no section by the simplex
+    if where := data.section_text():
+        heading += f"\nsection {where} of the fan in R^{data.cut.original.ambient_dim}: {len(data.cones)} cones meet it"
+    if graph is not None:
+        picture = _dual_graph(data, flips, labels, triangulations, heading, graph)
+    elif data.planar:  # its cones live modulo the lineality space: no section by the simplex
         picture = _dual_graph(data, flips, labels, triangulations, heading)
     elif n == 3:
         picture = _section_triangle(data, flips, labels, triangulations, heading)
@@ -333,72 +343,20 @@ def _projection(ax, data: FanSection, vertex: int, flips: str, labels: bool, pic
     ax.axis("off")
 
 
-# -- five and more punctures: the dual graph -------------------------------------------------
+# -- five and more punctures: graphs of the cones ---------------------------------------------
 
 
-def dual_graph_layout(count: int, edges: list[tuple[int, int, int]], iterations: int = 300) -> list[tuple[float, float]]:
-    """Spring layout (Fruchterman-Reingold) from the spectral layout; deterministic."""
-    np = __import__("numpy")
-    if count == 1:
-        return [(0.0, 0.0)]
-    laplacian = np.zeros((count, count))
-    for a, b, _ in edges:
-        laplacian[a, b] = laplacian[b, a] = -1.0
-    laplacian[np.diag_indices(count)] = -laplacian.sum(axis=1)
-    _, vectors = np.linalg.eigh(laplacian)
-    pos = vectors[:, 1:3].copy() if count > 2 else np.array([[0.0, 0.0], [1.0, 0.0]])
-    pos += 1e-3 * np.arange(count)[:, None] / count
-    pos /= max(np.abs(pos).max(), 1e-9)
-    k = 1.0 / math.sqrt(count)
-    temperature = 0.1
-    pairs = np.array([(a, b) for a, b, _ in edges], dtype=int).reshape(-1, 2)
-    for _ in range(iterations):
-        delta = pos[:, None, :] - pos[None, :, :]
-        dist = np.maximum(np.linalg.norm(delta, axis=2), 1e-6)
-        force = (delta / dist[..., None] * (k * k / dist)[..., None]).sum(axis=1)
-        if len(pairs):
-            d = pos[pairs[:, 0]] - pos[pairs[:, 1]]
-            length = np.maximum(np.linalg.norm(d, axis=1), 1e-6)
-            pull = d * (length / k)[:, None]
-            np.add.at(force, pairs[:, 0], -pull)
-            np.add.at(force, pairs[:, 1], pull)
-        size = np.maximum(np.linalg.norm(force, axis=1), 1e-9)
-        pos += force / size[:, None] * np.minimum(size, temperature)[:, None]
-        temperature *= 0.985
-    pos -= pos.mean(axis=0)
-    pos /= max(np.abs(pos).max(), 1e-9)
-    return [tuple(map(float, p)) for p in pos]
+def _dual_graph(data: FanSection, flips: str, labels: bool, triangulations: bool, heading: str,
+                graph: str = "dual") -> FanPicture:
+    from . import graphs
 
-
-def _dual_graph(data: FanSection, flips: str, labels: bool, triangulations: bool, heading: str) -> FanPicture:
-    plt = pyplot()
-    edges = data.dual_graph()
-    pos = dual_graph_layout(len(data.cones), edges)
-    fig, ax = plt.subplots(figsize=(7.5, 7.5))
-    picture = FanPicture("dual graph", fig)
-    for a, b, count in edges:
-        several = count > 1
-        (x0, y0), (x1, y1) = pos[a], pos[b]
-        ax.plot([x0, x1], [y0, y1], color=SEVERAL_FLIPS_COLOUR if several else "#888888", lw=1.6 if several else 0.6, zorder=1)
-        if flips == "all" or (flips == "several" and several):
-            ax.text((x0 + x1) / 2, (y0 + y1) / 2, str(count), fontsize=5, ha="center", va="center",
-                    color=SEVERAL_FLIPS_COLOUR if several else "#444444", zorder=3)
-            picture.facet_marks.append(str(count))
-    picture.segments = len(edges)
-    boundary = [any(f.neighbour is None for f in c.facets) for c in data.cones]
-    colours = greedy_colouring(len(data.cones), edges)
-    size = max(2.0, min(9.0, 200 / math.sqrt(len(data.cones) + 1) / 3))
-    for index, (x, y) in enumerate(pos):
-        ax.plot([x], [y], marker="s" if boundary[index] else "o", ms=size * 1.6, mfc=PALETTE[colours[index] % len(PALETTE)],
-                mec=EDGE_COLOUR, mew=0.5, zorder=2)
-        if labels:
-            ax.text(x, y, data.labels[index], fontsize=max(3.0, size * 0.6), ha="center", va="center", zorder=4)
-            picture.cone_labels.append(data.labels[index])
-    ax.set_aspect("equal")
-    ax.axis("off")
-    where = (f"{data.ambient_dim} points)" if data.planar
-             else f"{data.ambient_dim} punctures): squares touch the orthant's boundary")
-    ax.set_title(heading + f"\ndual graph of the maximal cones ({where}", fontsize=8)
+    where = f" ({data.ambient_dim} points)" if data.planar else ""
+    draw = graphs.orbit_graph if graph == "orbits" else graphs.dual_graph
+    fig, record = draw(data, labels=labels, heading=heading + where)
+    picture = FanPicture("orbit graph" if graph == "orbits" else "dual graph", fig)
+    picture.segments = record["segments"]
+    picture.facet_marks = record["marks"] if flips != "none" else []
+    picture.cone_labels = record["labels"]
     if triangulations:
         picture.key = [f"{data.labels[i]}: {data.triangulation_text(i)}" for i in range(len(data.cones))]
     return picture
