@@ -7,6 +7,7 @@ they exit with status 2 and say so.  The pictures themselves are :mod:`hyperfan.
 from __future__ import annotations
 
 import argparse
+from fractions import Fraction
 from pathlib import Path
 
 from ..errors import InputError
@@ -36,6 +37,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                       "or 'all' for the four projections (default: 3)")
     plot.add_argument("--shrink", type=float, default=0.8, help="3D view: shrink each cone towards its centre (default 0.8)")
     plot.add_argument("--title", help="title of the picture (default: numbers of cones, f-vector, lengths)")
+    plot.add_argument("--section", nargs="?", const="barycentre", metavar="w4=1/5,...",
+                      help="five or more punctures: draw the exact section of the fan by fixing all but four coordinates, "
+                      "like a fan of four punctures (3D view or projections); without a value, w4, w5, ... at the "
+                      "barycentre 1/n")
+    plot.add_argument("--graph", choices=("dual", "orbits"),
+                      help="draw a graph of the maximal cones: 'dual' (every cone) or 'orbits' (modulo the symmetries)")
     add_quiet_argument(plot)
     plot.set_defaults(func=run_plot)
 
@@ -69,7 +76,15 @@ def run_plot(args: argparse.Namespace) -> int:
 
     suffix = _suffix(args.output, STATIC_SUFFIXES + (".html",))
     with args.phases.phase("reading"):
-        data = FanSection(read_fan(args.fan))
+        fan = read_fan(args.fan)
+    if args.section is not None:
+        if args.graph is not None:
+            raise InputError("--section and --graph are two different pictures: give one of them")
+        from ..polyhedra.section import fan_section
+
+        with args.phases.phase("section"):
+            fan = fan_section(fan, section_values(args.section, fan.ambient_dim))
+    data = FanSection(fan)
     face: int | str = args.face
     if face != "all":
         try:
@@ -78,6 +93,8 @@ def run_plot(args: argparse.Namespace) -> int:
             raise InputError(f"--face must be a puncture number or 'all', not {args.face!r}") from None
     if data.ambient_dim == 4 and face != "all" and not 0 <= face < 4:  # type: ignore[operator]
         raise InputError(f"--face must be one of the punctures 0..3 or 'all', not {face}")
+    if suffix == ".html" and args.graph is not None:
+        raise InputError("the graphs of cones are static pictures: write a .png, .svg or .pdf")
     if suffix == ".html":
         if data.planar:
             raise InputError("the interactive 3D view (.html) is for fans of surfaces with four punctures; this is "
@@ -99,7 +116,7 @@ def run_plot(args: argparse.Namespace) -> int:
 
     with args.phases.phase("plot", "steps") as progress:  # drawing, then writing the file
         picture = plot_fan(data, flips=args.flips, labels=not args.no_labels,
-                           triangulations=args.triangulations, face=face, title=args.title)
+                           triangulations=args.triangulations, face=face, title=args.title, graph=args.graph)
         progress(1, 2)
         picture.save(args.output)
         progress(2, 2)
@@ -107,6 +124,29 @@ def run_plot(args: argparse.Namespace) -> int:
     print(f"{picture.kind} of {len(data.cones)} maximal cones written: {args.output} "
           f"({picture.segments} segments, {len(picture.facet_marks)} facet marks, {marks} not 1)")
     return 0
+
+
+def section_values(text: str, ambient_dim: int) -> dict[int, Fraction]:
+    """``--section``'s coordinates: "barycentre" (w4, w5, ... at 1/n) or "w4=1/5,w6=1/7"."""
+    if ambient_dim < 5:
+        raise InputError(f"--section is for fans of five or more punctures (this fan has {ambient_dim}); "
+                         "draw it whole")
+    if text == "barycentre":
+        from ..polyhedra.section import barycentre_values
+
+        return barycentre_values(ambient_dim, range(4, ambient_dim))
+    values: dict[int, Fraction] = {}
+    for item in text.split(","):
+        name, _, value = item.strip().partition("=")
+        name = name.strip().lstrip("w")
+        try:
+            values[int(name)] = Fraction(value.strip())
+        except (ValueError, ZeroDivisionError):
+            raise InputError(f"--section {text!r}: each item must read like w4=1/5 (a coordinate, an exact number)") from None
+    if len(values) != ambient_dim - 4:
+        raise InputError(f"--section {text!r}: fix {ambient_dim - 4} of the {ambient_dim} coordinates, so that a "
+                         "section of four remains")
+    return values
 
 
 def run_draw(args: argparse.Namespace) -> int:

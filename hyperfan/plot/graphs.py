@@ -27,7 +27,7 @@ from .fan_geometry import FanSection
 
 __all__ = ["graph_layout", "dual_graph", "orbit_graph", "SPRING_LIMIT"]
 
-SPRING_LIMIT = 1500
+SPRING_LIMIT = 500
 SEVERAL = "#b2182b"
 NONCOMMUTING = "#2c7fb8"
 PLAIN_EDGE = "#9a9a9a"
@@ -122,8 +122,12 @@ def dual_graph(data: FanSection, labels: bool = True, heading: str = "") -> Any:
     width = 1.0 if count <= 400 else 0.5
     marks = _draw_edges(ax, pos, kinds, width, label_several=count <= 400)
     rays = [len(c.ray_indices) for c in data.cones]
-    smallest = min(rays)
-    shades = {k: RAYS_COLOURS[min(k - smallest, len(RAYS_COLOURS) - 1)] for k in sorted(set(rays))}
+    distinct = sorted(set(rays))
+    if len(distinct) <= len(RAYS_COLOURS):
+        shades = {k: RAYS_COLOURS[i] for i, k in enumerate(distinct)}
+    else:  # many sizes: a sequential colour map, one colour each
+        cmap = require("matplotlib").colormaps["magma_r"]
+        shades = {k: cmap(0.08 + 0.9 * i / (len(distinct) - 1)) for i, k in enumerate(distinct)}
     boundary = [any(f.neighbour is None for f in c.facets) for c in data.cones]
     size = max(6.0, min(150.0, 9000.0 / (count + 10)))
     for shape, inside in (("o", False), ("s", True)):
