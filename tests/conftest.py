@@ -22,6 +22,7 @@ PEER_EXECUTABLES = {
     "polymake": "polymake",
     "gfan": "gfan",
     "topcom": "topcom-points2triangs",
+    "chromium": "chromium",  # the headless-browser test of the 3D view (tests/plot/test_browser.py)
 }
 
 
@@ -48,6 +49,11 @@ def gfan() -> str:
 @pytest.fixture
 def topcom() -> str:
     return require_peer("topcom")
+
+
+@pytest.fixture
+def chromium() -> str:
+    return require_peer("chromium")
 
 
 # fan files written by the command line, once per session (the polyhedra and io tests read them)
