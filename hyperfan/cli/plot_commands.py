@@ -41,6 +41,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                       help="five or more punctures: draw the exact section of the fan by fixing all but four coordinates, "
                       "like a fan of four punctures (3D view or projections); without a value, w4, w5, ... at the "
                       "barycentre 1/n")
+    plot.add_argument("--planar", choices=("gallery", "polytope"),
+                      help="planar fans: 'gallery' draws every regular triangulation, 'polytope' the secondary "
+                      "polytope (dimension at most 3: 6 points or fewer)")
     plot.add_argument("--graph", choices=("dual", "orbits"),
                       help="draw a graph of the maximal cones: 'dual' (every cone) or 'orbits' (modulo the symmetries)")
     add_quiet_argument(plot)
@@ -84,6 +87,8 @@ def run_plot(args: argparse.Namespace) -> int:
 
         with args.phases.phase("section"):
             fan = fan_section(fan, section_values(args.section, fan.ambient_dim))
+    if args.planar is not None:
+        return _planar_picture(args, fan, suffix)
     data = FanSection(fan)
     face: int | str = args.face
     if face != "all":
@@ -123,6 +128,35 @@ def run_plot(args: argparse.Namespace) -> int:
     marks = sum(1 for m in picture.facet_marks if m != "1")
     print(f"{picture.kind} of {len(data.cones)} maximal cones written: {args.output} "
           f"({picture.segments} segments, {len(picture.facet_marks)} facet marks, {marks} not 1)")
+    return 0
+
+
+def _planar_picture(args: argparse.Namespace, fan: object, suffix: str) -> int:
+    from ..planar.fan import PlanarFan
+
+    if not isinstance(fan, PlanarFan):
+        raise InputError(f"--planar {args.planar} draws the fan of a planar point set (hyperfan planar POINTS -o FAN.json); "
+                         f"{args.fan} is not one")
+    if suffix == ".html":
+        raise InputError("the planar pictures are static: write a .png, .svg or .pdf")
+    from ..plot.extras import detached, save_figure
+    from ..plot.planar_pictures import secondary_polytope_picture, triangulation_gallery
+
+    with args.phases.phase("plot"):
+        try:
+            figure, record = (triangulation_gallery(fan) if args.planar == "gallery"
+                              else secondary_polytope_picture(fan, labels=not args.no_labels))
+        except ValueError as error:
+            raise InputError(str(error)) from None
+        if args.title:
+            figure.suptitle(args.title, fontsize=9)
+        save_figure(figure, args.output, 200 if args.planar == "polytope" else 130)
+        detached(figure)
+    if args.planar == "gallery":
+        print(f"gallery of {record['panels']} regular triangulations written: {args.output} ({record['fine']} fine)")
+    else:
+        print(f"secondary polytope of dimension {record['dim']} written: {args.output} ({record['vertices']} vertices, "
+              f"{record['edges']} edges, {record['faces']} 2-faces drawn)")
     return 0
 
 
