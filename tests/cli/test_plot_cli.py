@@ -62,7 +62,8 @@ def test_plot_four_punctures(fan_files, tmp_path, capsys):
 ])
 def test_plot_planar_fan(tmp_path, capsys, points, walls):
     """Issue 13: 'hyperfan plot' of a planar fan ended in KeyError: 'weakly_delaunay'.  It draws the
-    dual graph; each wall is one bistellar flip, so every mark is 1."""
+    dual graph; each wall is one bistellar flip, so no edge is marked (issue 17: marks only
+    where they carry information)."""
     _need("matplotlib")
     (tmp_path / "points.txt").write_text(points)
     fan = tmp_path / "fan.json"
@@ -73,13 +74,45 @@ def test_plot_planar_fan(tmp_path, capsys, points, walls):
     assert main(["plot", str(fan), "-o", str(picture), "--triangulations"]) == 0
     out = capsys.readouterr().out
     assert f"dual graph of {cones} maximal cones written" in out
-    assert f"({walls} segments, {walls} facet marks, 0 not 1)" in out
+    assert f"({walls} segments, 0 facet marks, 0 not 1)" in out
     assert picture.stat().st_size > 1000
     assert main(["plot", str(fan), "-o", str(tmp_path / "fan.html")]) == 2
     assert "planar point set" in capsys.readouterr().err
 
 
+def test_plot_section_and_graphs(fan_files, tmp_path, capsys):
+    _need("matplotlib")
+    _need("plotly")
+    _need("networkx")
+    sphere5 = str(fan_files["sphere5"])
+    assert main(["plot", sphere5, "-o", str(tmp_path / "s.html"), "--section"]) == 0
+    out = capsys.readouterr().out
+    cones = int(out.split("3D view of ")[1].split()[0])
+    assert 0 < cones < 286 and "section w4 = 1\\u002f5" in (tmp_path / "s.html").read_text()  # plotly escapes /
+    assert main(["plot", sphere5, "-o", str(tmp_path / "s.png"), "--section", "w4=1/3"]) == 0
+    assert "projection of" in capsys.readouterr().out
+    assert main(["plot", sphere5, "-o", str(tmp_path / "o.png"), "--graph", "orbits"]) == 0
+    assert "orbit graph of 286 maximal cones" in capsys.readouterr().out
+    assert main(["plot", sphere5, "-o", str(tmp_path / "d.svg"), "--graph", "dual", "--flips", "several"]) == 0
+    out = capsys.readouterr().out
+    assert "dual graph of 286 maximal cones" in out and "24 facet marks, 24 not 1" in out
+
+
+def test_plot_planar_pictures(tmp_path, capsys):
+    _need("matplotlib")
+    (tmp_path / "hexagon.txt").write_text("2 0\n1 2\n-1 2\n-2 0\n-1 -2\n1 -2\n")
+    fan = tmp_path / "fan.json"
+    assert main(["planar", str(tmp_path / "hexagon.txt"), "-o", str(fan), "--quiet"]) == 0
+    capsys.readouterr()
+    assert main(["plot", str(fan), "-o", str(tmp_path / "g.png"), "--planar", "gallery"]) == 0
+    assert "gallery of 14 regular triangulations" in capsys.readouterr().out
+    assert main(["plot", str(fan), "-o", str(tmp_path / "p.pdf"), "--planar", "polytope"]) == 0
+    assert "dimension 3 written" in capsys.readouterr().out and (tmp_path / "p.pdf").read_bytes()[:4] == b"%PDF"
+
+
 @pytest.mark.parametrize("arguments,message", [
+    (["-o", "fan.png", "--section"], "five or more punctures"),
+    (["-o", "fan.png", "--planar", "gallery"], "planar point set"),
     (["-o", "fan.gif"], "must end in"),
     (["-o", "fan.html"], "four punctures"),
     (["-o", "fan.png", "--face", "x"], "--face"),
@@ -88,6 +121,19 @@ def test_plot_bad_input(fan_files, tmp_path, capsys, arguments, message):
     arguments = [a if not a.startswith("fan.") else str(tmp_path / a) for a in arguments]
     assert main(["plot", str(fan_files["thrice_punctured_sphere"])] + arguments) == 2
     assert message in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("arguments,message", [
+    (["--section", "w4=1"], "sum to less than 1"),
+    (["--section", "w4=x"], "exact number"),
+    (["--section", "w3=1/5,w4=1/5"], "fix 1 of the 5"),
+    (["--section", "w7=1/5"], "coordinates are 0..4"),
+    (["--section", "--graph", "dual"], "two different pictures"),
+])
+def test_plot_bad_section(fan_files, tmp_path, capsys, arguments, message):
+    out = tmp_path / "fan.png"
+    assert main(["plot", str(fan_files["sphere5"]), "-o", str(out)] + arguments) == 2
+    assert message in capsys.readouterr().err and not out.exists()
 
 
 def test_plot_needs_a_fan_file(tmp_path, capsys):
