@@ -61,6 +61,7 @@ class FanPicture:
     segments: int = 0
     key: list[str] = field(default_factory=list)
     insets: int = 0  # magnified insets of places with tiny cones
+    meta: dict = field(default_factory=dict)
 
     def save(self, path: str | Path, dpi: int = 200) -> None:
         """Write the picture (png, svg or pdf, by the suffix) atomically."""
@@ -287,7 +288,7 @@ def _projections(data: FanSection, flips: str, labels: bool, face: int | str, he
         raise ValueError(f"face must be a puncture 0..3 or 'all', not {face!r}")
     rows, columns = (2, 2) if len(faces) == 4 else (1, 1)
     fig, axes = plt.subplots(rows, columns, figsize=(6.4 * columns, 6.4 * rows), squeeze=False)
-    picture = FanPicture("projection", fig)
+    picture = FanPicture("projection", fig, meta={"legend_face": faces[0]})
     for ax, vertex in zip(axes.flat, faces):
         _projection(ax, data, vertex, flips, labels, picture)
     fig.suptitle(heading, fontsize=9)
@@ -303,21 +304,25 @@ def _projection(ax, data: FanSection, vertex: int, flips: str, labels: bool, pic
         return to_page(face_projection(points[i], vertex), TRIANGLE)  # type: ignore[return-value]
 
     polytopes = data.section_polytopes()
-    # faces needing several flips, filled
+    # faces needing several flips: filled, outlined, and their numbers in white boxes
     counts = data.facet_flip_counts()
+    several = 0
     for rays, sides in counts.items():
         if max(sides) <= 1:
             continue
+        several += 1
         polytope = next(p for p in polytopes if rays <= set(p.rays))
         ordered = next(f for f in polytope.faces if set(f) == rays)
         pts = [page(i) for i in ordered]
-        ax.add_patch(plt.Polygon(pts, closed=True, fc=SEVERAL_FLIPS_COLOUR, alpha=0.08, ec="none", zorder=1))
+        ax.add_patch(plt.Polygon(pts, closed=True, fc=SEVERAL_FLIPS_COLOUR, alpha=0.16, ec=SEVERAL_FLIPS_COLOUR,
+                                 lw=0.6, zorder=1))
         picture.polygons.append(("facet", pts))
         if flips != "none":
             x = sum(p[0] for p in pts) / len(pts)
             y = sum(p[1] for p in pts) / len(pts)
             text = str(max(sides)) if len(set(sides)) == 1 else "/".join(map(str, sides))
-            ax.text(x, y, text, fontsize=5, ha="center", va="center", color=SEVERAL_FLIPS_COLOUR, alpha=0.8, zorder=5)
+            ax.text(x, y, text, fontsize=5.5, ha="center", va="center", color=SEVERAL_FLIPS_COLOUR, zorder=6,
+                    bbox=dict(boxstyle="round,pad=0.12", fc="white", ec=SEVERAL_FLIPS_COLOUR, lw=0.4, alpha=0.9))
             picture.facet_marks.append(text)
     edges = data.section_edges()
     for a, b in edges:
@@ -325,13 +330,27 @@ def _projection(ax, data: FanSection, vertex: int, flips: str, labels: bool, pic
         (x0, y0), (x1, y1) = page(a), page(b)
         ax.plot([x0, x1], [y0, y1], color=EDGE_COLOUR, lw=0.35 + 0.9 * depth, alpha=0.3 + 0.7 * depth, zorder=2)
     picture.segments += len(edges)
-    if labels:
-        for poly in polytopes:  # label cones whose vertex sits at the projected puncture's side
+    if labels:  # every cone, at its projected centre, moved aside (with a leader line) where labels would overlap
+        anchors = []
+        for poly in polytopes:
             centre = [sum(points[i][k] for i in poly.rays) / len(poly.rays) for k in range(4)]
-            if float(centre[vertex]) < 0.05:
-                x, y = to_page(face_projection(centre, vertex), TRIANGLE)
-                ax.text(x, y, poly.label, fontsize=6, ha="center", va="center", color="#555555", zorder=4)
-                picture.cone_labels.append(poly.label)
+            anchors.append((poly.label, to_page(face_projection(centre, vertex), TRIANGLE)))
+        for label, (x, y), (lx, ly) in place_labels(anchors, 0.015, 0.02):
+            if (lx, ly) != (x, y):
+                ax.plot([x, lx], [y, ly], color="#777777", lw=0.3, zorder=4)
+                ax.plot([x], [y], marker="o", ms=0.8, color="#555555", zorder=4)
+            ax.text(lx, ly, label, fontsize=4.8, ha="center", va="center", color="#222222", zorder=7,
+                    bbox=dict(boxstyle="square,pad=0.05", fc="white", ec="none", alpha=0.75))
+            picture.cone_labels.append(label)
+    if several and vertex == (picture.meta.get("legend_face", vertex)):
+        from matplotlib.lines import Line2D
+        from matplotlib.patches import Patch
+
+        handles = [Patch(fc=SEVERAL_FLIPS_COLOUR, alpha=0.35, ec=SEVERAL_FLIPS_COLOUR,
+                         label=f"faces needing several flips ({several}); a/b: flips from each side"),
+                   Line2D([], [], color=EDGE_COLOUR, lw=1.2, label="edges: darker and thicker nearer the viewer"),
+                   Line2D([], [], color="#777777", lw=0.5, marker="o", ms=2, label="leader line: label of a small cone")]
+        ax.legend(handles=handles, loc="upper left", fontsize=6, frameon=False, bbox_to_anchor=(-0.02, 1.0))
     for corner, v in zip(TRIANGLE, others):
         dx, dy = corner[0] - 0.5, corner[1] - math.sqrt(3) / 6
         ax.text(corner[0] + 0.06 * dx, corner[1] + 0.06 * dy, f"$w_{v}$", ha="center", va="center", fontsize=12)
@@ -341,6 +360,35 @@ def _projection(ax, data: FanSection, vertex: int, flips: str, labels: bool, pic
     ax.set_ylim(-0.08, math.sqrt(3) / 2 + 0.08)
     ax.set_aspect("equal")
     ax.axis("off")
+
+
+def place_labels(anchors: list[tuple[str, tuple[float, ...]]], height: float, char_width: float
+                 ) -> list[tuple[str, tuple[float, float], tuple[float, float]]]:
+    """Positions for labels that do not overlap: each label (its box ``len * char_width`` by
+    ``height``, page units) at its anchor if free, else at the nearest free place on rings
+    around it (greedy, labels placed in order of their anchors from the left).  Returns
+    ``(label, anchor, position)``."""
+    placed: list[tuple[float, float, float, float]] = []
+
+    def free(x: float, y: float, w: float) -> bool:
+        return all(abs(x - px) * 2 >= w + pw or abs(y - py) * 2 >= height + ph for px, py, pw, ph in placed)
+
+    out = []
+    for label, anchor in sorted(anchors, key=lambda item: (item[1][0], item[1][1])):
+        x, y = float(anchor[0]), float(anchor[1])
+        w = char_width * max(len(label), 1) * 0.62 + 0.004
+        spot = (x, y)
+        if not free(x, y, w):
+            for ring in range(1, 40):
+                radius = ring * height * 0.9
+                candidates = [(x + radius * math.cos(a * math.pi / 8), y + radius * math.sin(a * math.pi / 8)) for a in range(16)]
+                good = [c for c in candidates if free(c[0], c[1], w)]
+                if good:
+                    spot = good[0]
+                    break
+        placed.append((spot[0], spot[1], w, height))
+        out.append((label, (x, y), spot))
+    return out
 
 
 # -- five and more punctures: graphs of the cones ---------------------------------------------

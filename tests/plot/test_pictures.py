@@ -66,8 +66,29 @@ def test_formats(fans, tmp_path):
 def test_four_punctures_projection_is_figure_17(fans, tmp_path):
     picture = plot_fan(fans["tetrahedron"], tmp_path / "projection.png", face=3)
     assert picture.kind == "projection" and picture.segments == 132  # every edge of every polytope
-    assert len(picture.figure.axes[0].lines) == 132
+    edges = [line for line in picture.figure.axes[0].lines if line.get_color() == "#222222"]
+    assert len(edges) == 132
     assert picture.facet_marks == []  # no facet needs more than one flip
+    assert sorted(picture.cone_labels) == sorted(fans["tetrahedron"].labels)  # every cone is named
+
+
+def test_projection_labels_do_not_overlap(fans):
+    from hyperfan.plot.fan_pictures import place_labels
+
+    picture = plot_fan(fans["tetrahedron"], face=3)
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    figure = picture.figure
+    canvas = FigureCanvasAgg(figure)
+    canvas.draw()
+    renderer = canvas.get_renderer()
+    boxes = [t.get_window_extent(renderer) for t in figure.axes[0].texts if t.get_text() in picture.cone_labels]
+    assert len(boxes) == len(fans["tetrahedron"].cones)
+    overlaps = [(a, b) for i, a in enumerate(boxes) for b in boxes[:i] if a.overlaps(b)]
+    assert overlaps == []
+    # many labels at one anchor: all placed apart, the first one on its anchor
+    spots = place_labels([(name, (0.5, 0.5)) for name in ("A", "B", "C", "AA", "AB")], 0.02, 0.02)
+    assert spots[0][2] == (0.5, 0.5) and len({s for _, _, s in spots}) == 5
     assert "orthogonal projection onto the face $w_3 = 0$" in picture.figure.axes[0].get_title()
     four = plot_fan(fans["square_torus"], face="all")
     assert len([ax for ax in four.figure.axes if ax.lines]) == 4 and four.segments == 4 * 52
