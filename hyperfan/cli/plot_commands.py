@@ -44,6 +44,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     plot.add_argument("--planar", choices=("gallery", "polytope"),
                       help="planar fans: 'gallery' draws every regular triangulation, 'polytope' the secondary "
                       "polytope (dimension at most 3: 6 points or fewer)")
+    plot.add_argument("--statistics", action="store_true",
+                      help="plot the statistics instead: rays per cone, flips per facet, orbit sizes")
     plot.add_argument("--graph", choices=("dual", "orbits"),
                       help="draw a graph of the maximal cones: 'dual' (every cone) or 'orbits' (modulo the symmetries)")
     add_quiet_argument(plot)
@@ -90,6 +92,8 @@ def run_plot(args: argparse.Namespace) -> int:
     if args.planar is not None:
         return _planar_picture(args, fan, suffix)
     data = FanSection(fan)
+    if args.statistics:
+        return _statistics_picture(args, data, suffix)
     face: int | str = args.face
     if face != "all":
         try:
@@ -157,6 +161,21 @@ def _planar_picture(args: argparse.Namespace, fan: object, suffix: str) -> int:
     else:
         print(f"secondary polytope of dimension {record['dim']} written: {args.output} ({record['vertices']} vertices, "
               f"{record['edges']} edges, {record['faces']} 2-faces drawn)")
+    return 0
+
+
+def _statistics_picture(args: argparse.Namespace, data: object, suffix: str) -> int:
+    if suffix == ".html":
+        raise InputError("the statistics are a static picture: write a .png, .svg or .pdf")
+    from ..plot.extras import detached, save_figure
+    from ..plot.statistics import statistics_picture
+
+    with args.phases.phase("plot"):
+        figure, stats = statistics_picture(data, title=args.title)
+        save_figure(figure, args.output, 150)
+        detached(figure)
+    parts = [name + " " + " ".join(f"{k}:{v}" for k, v in sorted(c.items())) for name, c in stats.items()]
+    print(f"statistics written: {args.output} ({'; '.join(parts)})")
     return 0
 
 
