@@ -46,6 +46,7 @@ __all__ = ["FanPicture", "plot_fan", "PALETTE", "SEVERAL_FLIPS_COLOUR"]
 # Light tints that stay apart in print and in grey; black outlines carry the structure.
 PALETTE = ["#a6cee3", "#fdbf6f", "#b2df8a", "#fb9a99", "#cab2d6", "#ffff99", "#d9d9d9", "#80cdc1", "#f4cae4", "#e6f5c9"]
 SEVERAL_FLIPS_COLOUR = "#b2182b"
+LABEL_LIMIT = 300  # cones lettered on a projection at most (beyond, labels would be specks)
 EDGE_COLOUR = "#222222"
 
 
@@ -325,11 +326,17 @@ def _projection(ax, data: FanSection, vertex: int, flips: str, labels: bool, pic
                     bbox=dict(boxstyle="round,pad=0.12", fc="white", ec=SEVERAL_FLIPS_COLOUR, lw=0.4, alpha=0.9))
             picture.facet_marks.append(text)
     edges = data.section_edges()
-    for a, b in edges:
-        depth = float(points[a][vertex] + points[b][vertex]) / 2  # 0 on the face, 1 at the viewer
-        (x0, y0), (x1, y1) = page(a), page(b)
-        ax.plot([x0, x1], [y0, y1], color=EDGE_COLOUR, lw=0.35 + 0.9 * depth, alpha=0.3 + 0.7 * depth, zorder=2)
+    from matplotlib.collections import LineCollection
+
+    depths = [float(points[a][vertex] + points[b][vertex]) / 2 for a, b in edges]  # 0 on the face, 1 at the viewer
+    ax.add_collection(LineCollection([(page(a), page(b)) for a, b in edges], linewidths=[0.35 + 0.9 * d for d in depths],
+                                     colors=[(0.133, 0.133, 0.133, 0.3 + 0.7 * d) for d in depths], zorder=2,
+                                     label="edges"))
     picture.segments += len(edges)
+    if labels and len(polytopes) > LABEL_LIMIT:
+        labels = False
+        ax.text(0.5, -0.05, f"{len(polytopes)} cones: too many to letter here; the 3D view (-o X.html) names each on hover",
+                fontsize=6, ha="center", color="#555555")
     if labels:  # every cone, at its projected centre, moved aside (with a leader line) where labels would overlap
         anchors = []
         for poly in polytopes:

@@ -66,8 +66,8 @@ def test_formats(fans, tmp_path):
 def test_four_punctures_projection_is_figure_17(fans, tmp_path):
     picture = plot_fan(fans["tetrahedron"], tmp_path / "projection.png", face=3)
     assert picture.kind == "projection" and picture.segments == 132  # every edge of every polytope
-    edges = [line for line in picture.figure.axes[0].lines if line.get_color() == "#222222"]
-    assert len(edges) == 132
+    edges = [c for c in picture.figure.axes[0].collections if c.get_label() == "edges"]
+    assert len(edges) == 1 and len(edges[0].get_segments()) == 132
     assert picture.facet_marks == []  # no facet needs more than one flip
     assert sorted(picture.cone_labels) == sorted(fans["tetrahedron"].labels)  # every cone is named
 
@@ -91,7 +91,7 @@ def test_projection_labels_do_not_overlap(fans):
     assert spots[0][2] == (0.5, 0.5) and len({s for _, _, s in spots}) == 5
     assert "orthogonal projection onto the face $w_3 = 0$" in picture.figure.axes[0].get_title()
     four = plot_fan(fans["square_torus"], face="all")
-    assert len([ax for ax in four.figure.axes if ax.lines]) == 4 and four.segments == 4 * 52
+    assert len([ax for ax in four.figure.axes if ax.collections]) == 4 and four.segments == 4 * 52
     assert len(four.facet_marks) == 4 * 25  # figure 18: 25 faces needing several flips, on each projection
     with pytest.raises(ValueError):
         plot_fan(fans["tetrahedron"], face=7)
