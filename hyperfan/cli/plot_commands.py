@@ -37,6 +37,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                       "or 'all' for the four projections (default: 3)")
     plot.add_argument("--shrink", type=float, default=0.8, help="3D view: shrink each cone towards its centre (default 0.8)")
     plot.add_argument("--title", help="title of the picture (default: numbers of cones, f-vector, lengths)")
+    plot.add_argument("--dpi", type=int, default=None, help="resolution of a .png (default: 200; 130 for the gallery)")
     plot.add_argument("--section", nargs="?", const="barycentre", metavar="w4=1/5,...",
                       help="five or more punctures: draw the exact section of the fan by fixing all but four coordinates, "
                       "like a fan of four punctures (3D view or projections); without a value, w4, w5, ... at the "
@@ -80,6 +81,8 @@ def run_plot(args: argparse.Namespace) -> int:
     from ..plot.fan_geometry import FanSection
 
     suffix = _suffix(args.output, STATIC_SUFFIXES + (".html",))
+    if args.dpi is not None and not 20 <= args.dpi <= 1200:
+        raise InputError(f"--dpi must be between 20 and 1200, not {args.dpi}")
     with args.phases.phase("reading"):
         fan = read_fan(args.fan)
     if args.section is not None:
@@ -127,7 +130,7 @@ def run_plot(args: argparse.Namespace) -> int:
         picture = plot_fan(data, flips=args.flips, labels=not args.no_labels,
                            triangulations=args.triangulations, face=face, title=args.title, graph=args.graph)
         progress(1, 2)
-        picture.save(args.output)
+        picture.save(args.output, args.dpi or 200)
         progress(2, 2)
     marks = sum(1 for m in picture.facet_marks if m != "1")
     print(f"{picture.kind} of {len(data.cones)} maximal cones written: {args.output} "
@@ -154,7 +157,7 @@ def _planar_picture(args: argparse.Namespace, fan: object, suffix: str) -> int:
             raise InputError(str(error)) from None
         if args.title:
             figure.suptitle(args.title, fontsize=9)
-        save_figure(figure, args.output, 200 if args.planar == "polytope" else 130)
+        save_figure(figure, args.output, args.dpi or (200 if args.planar == "polytope" else 130))
         detached(figure)
     if args.planar == "gallery":
         print(f"gallery of {record['panels']} regular triangulations written: {args.output} ({record['fine']} fine)")
@@ -172,7 +175,7 @@ def _statistics_picture(args: argparse.Namespace, data: object, suffix: str) -> 
 
     with args.phases.phase("plot"):
         figure, stats = statistics_picture(data, title=args.title)
-        save_figure(figure, args.output, 150)
+        save_figure(figure, args.output, args.dpi or 150)
         detached(figure)
     parts = [name + " " + " ".join(f"{k}:{v}" for k, v in sorted(c.items())) for name, c in stats.items()]
     print(f"statistics written: {args.output} ({'; '.join(parts)})")

@@ -106,7 +106,9 @@ def fan_3d_figure(fan: Any, shrink: float = 0.8, title: str | None = None) -> An
                         if where else f"{len(polytopes)} maximal cones, section by w0+w1+w2+w3 = 1") + f" (cones shrunk by {shrink})"
     layout = go.Layout(
         title=dict(text=heading, font=dict(size=14)),
-        scene=dict(xaxis=dict(visible=False), yaxis=dict(visible=False), zaxis=dict(visible=False), aspectmode="data"),
+        # the camera close enough that the tetrahedron fills the scene (plotly's default leaves a third empty)
+        scene=dict(xaxis=dict(visible=False), yaxis=dict(visible=False), zaxis=dict(visible=False), aspectmode="data",
+                   camera=dict(eye=dict(x=0.95, y=0.95, z=0.8))),
         # a long legend scrolls inside the window (plotly.js gives it a scroll bar)
         legend=dict(itemclick="toggle", itemdoubleclick="toggleothers", yanchor="top", y=1.0, font=dict(size=11),
                     title=dict(text="cones (click: hide, double click: only)")),

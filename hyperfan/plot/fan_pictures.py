@@ -357,7 +357,7 @@ def _projection(ax, data: FanSection, vertex: int, flips: str, labels: bool, pic
                          label=f"faces needing several flips ({several}); a/b: flips from each side"),
                    Line2D([], [], color=EDGE_COLOUR, lw=1.2, label="edges: darker and thicker nearer the viewer"),
                    Line2D([], [], color="#777777", lw=0.5, marker="o", ms=2, label="leader line: label of a small cone")]
-        ax.legend(handles=handles, loc="upper left", fontsize=6, frameon=False, bbox_to_anchor=(-0.02, 1.0))
+        ax.legend(handles=handles, loc="upper left", fontsize=6, frameon=False, bbox_to_anchor=(0.0, 0.0), ncols=2)
     for corner, v in zip(TRIANGLE, others):
         dx, dy = corner[0] - 0.5, corner[1] - math.sqrt(3) / 6
         ax.text(corner[0] + 0.06 * dx, corner[1] + 0.06 * dy, f"$w_{v}$", ha="center", va="center", fontsize=12)
