@@ -14,7 +14,7 @@ BLOCK = textwrap.dedent(
     import sys
     class Blocker:
         def find_spec(self, name, path=None, target=None):
-            if name.split(".")[0] in ("matplotlib", "plotly", "numpy", "nbclient", "nbformat"):
+            if name.split(".")[0] in ("matplotlib", "plotly", "numpy", "networkx", "scipy", "nbclient", "nbformat"):
                 raise ImportError(f"{name} is blocked for this test")
             return None
     sys.meta_path.insert(0, Blocker())
@@ -31,10 +31,15 @@ def test_import_hyperfan_without_plotting_libraries():
         """
         import hyperfan, hyperfan.cli.main, hyperfan.plot, hyperfan.plot.fan_geometry, hyperfan.plot.surface_layout
         import hyperfan.plot.fan_pictures, hyperfan.plot.surface_pictures, hyperfan.plot.fan3d
+        import hyperfan.plot.graphs, hyperfan.plot.planar_pictures, hyperfan.plot.statistics, hyperfan.polyhedra.section
         fan = hyperfan.secondary_fan(hyperfan.library.thrice_punctured_sphere())
         from hyperfan.plot.fan_geometry import FanSection
         assert sum(p.area for p in FanSection(fan).section_polygons()) == 1
-        assert not any(m.split(".")[0] in ("matplotlib", "plotly") for m in sys.modules)
+        from hyperfan.polyhedra.section import fan_section
+        five = hyperfan.secondary_fan(hyperfan.library.sphere(5))
+        from fractions import Fraction
+        assert len(fan_section(five, {4: Fraction(1, 5)}).cones) > 0  # the exact section needs no plotting library
+        assert not any(m.split(".")[0] in ("matplotlib", "plotly", "networkx", "scipy") for m in sys.modules)
         print("ok")
         """
     )
@@ -43,7 +48,7 @@ def test_import_hyperfan_without_plotting_libraries():
 
 
 def test_import_hyperfan_does_not_load_plotting_even_when_installed():
-    code = "import sys, hyperfan, hyperfan.cli.main; print(sorted(m for m in sys.modules if m.split('.')[0] in ('matplotlib', 'plotly')))"
+    code = "import sys, hyperfan, hyperfan.cli.main; print(sorted(m for m in sys.modules if m.split('.')[0] in ('matplotlib', 'plotly', 'networkx')))"
     result = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr
     assert result.stdout.strip() == "[]"
