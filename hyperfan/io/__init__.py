@@ -36,6 +36,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import FormatError, InputError, InternalError
+from ..numbers.text import json_dumps, json_loads
 
 __all__ = ["FORMATS", "read_fan", "parse_fan", "write_fan", "to_text", "atomic_write"]
 
@@ -98,7 +99,7 @@ def parse_fan(text: str, name: str = "<string>") -> Any:
     try:
         if text.lstrip().startswith("{"):
             try:
-                data = json.loads(text)
+                data = json_loads(text)
             except json.JSONDecodeError as error:
                 raise FormatError(f"{name}: malformed JSON at line {error.lineno}: {error.msg}") from None
             if not isinstance(data, dict):
@@ -132,11 +133,11 @@ def to_text(fan: Any, format: str = "hyperfan", command: str | None = None, supp
     if format == "hyperfan":
         from .fan_json import fan_to_data
 
-        return json.dumps(fan_to_data(fan, command, support, progress), separators=(",", ":")) + "\n"
+        return json_dumps(fan_to_data(fan, command, support, progress), separators=(",", ":")) + "\n"
     if format == "orbits":
         from .orbits import orbits_to_data
 
-        return json.dumps(orbits_to_data(fan, command), separators=(",", ":")) + "\n"
+        return json_dumps(orbits_to_data(fan, command), separators=(",", ":")) + "\n"
     if format == "polymake":
         from .polymake import to_polymake_text
 

@@ -17,7 +17,8 @@ import re
 from typing import Any, Iterable, Optional, Sequence
 
 from ..errors import FormatError
-from ..numbers import parse_rational
+from ..numbers.text import json_dumps, json_loads
+from ..numbers import format_integer, parse_rational
 from ..numbers.linalg import kernel
 from ..polyhedra.fan import Fan
 from .fan_json import support_from_data, support_to_data
@@ -76,7 +77,7 @@ def fan_from_gfan(text: str, name: str = "<text>") -> Fan:
     for line in text.splitlines():
         if line.startswith(_SUPPORT):
             try:
-                value = json.loads(line[len(_SUPPORT):])
+                value = json_loads(line[len(_SUPPORT):])
             except json.JSONDecodeError:
                 raise FormatError(f"{name}: cannot read the support comment {line!r}") from None
             fan.support = support_from_data(value, fan.ambient_dim, name)
@@ -94,7 +95,7 @@ def to_gfan_text(fan: Fan, support: Any = None) -> str:
     simplicial = all(len(face) == dim - lin for face, dim in fan.faces.items())
 
     def rows(vectors: Iterable[Sequence[int]]) -> list[str]:
-        return [" ".join(map(str, v)) for v in vectors]
+        return [" ".join(map(format_integer, v)) for v in vectors]
 
     def cone_lines(groups: dict[int, list[tuple[int, ...]]], order: bool = True) -> list[str]:
         lines = []
@@ -128,7 +129,7 @@ def to_gfan_text(fan: Fan, support: Any = None) -> str:
     support = fan.support if support is None else support
     out = ["_application fan", "_version 2.2", "_type SymmetricFan", ""]
     if support is not None:
-        out.insert(0, _SUPPORT + json.dumps(support_to_data(support), separators=(",", ":")))
+        out.insert(0, _SUPPORT + json_dumps(support_to_data(support), separators=(",", ":")))
     for name, lines in sections:
         out.extend([name, *lines, ""])
     return "\n".join(out[:-1]) + "\n"

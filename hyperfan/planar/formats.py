@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import FormatError, NumberError, PointConfigurationError
+from ..numbers.text import json_loads
 from .points import PointConfiguration
 
 __all__ = [
@@ -78,7 +79,7 @@ def read_points(path: str | Path) -> PointConfiguration:
         raise FormatError(f"cannot read {path}: {error.strerror}") from None
     if text.lstrip().startswith("{"):
         try:
-            data = json.loads(text)
+            data = json_loads(text)
         except json.JSONDecodeError as error:
             raise FormatError(f"{path}: malformed JSON at line {error.lineno}: {error.msg}") from None
         return points_from_data(data, str(path))

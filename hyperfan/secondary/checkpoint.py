@@ -9,7 +9,7 @@ A run (:func:`hyperfan.secondary.parallel.run_reverse_search`) keeps two files:
     roots of the subtrees not walked yet, as lists of triangulations in surface format;
     subtrees being walked when the state was written count as pending), ``elapsed``
     (seconds of computation so far), ``complete`` and ``arithmetic`` (the number backend).
-``PATH.cones.jsonl``  the cone stream (:mod:`hyperfan.secondary.fan_stream`).
+``PATH.cones.jsonl``  the cone stream (:mod:`hyperfan.io.stream`).
 
 Invariant: the first ``cones`` cone lines of the stream and the subtrees below ``pending``
 partition the reverse-search tree.  The stream is only appended to, and flushed to disk
@@ -30,6 +30,7 @@ from typing import Any
 
 from ..errors import FormatError, InputError
 from ..io.atomic import atomic_write
+from ..numbers.text import json_dumps, json_loads
 
 CHECKPOINT_FORMAT = "hyperfan-checkpoint/1"
 
@@ -70,14 +71,14 @@ def stream_path_of(path: str | Path) -> Path:
 
 
 def write_state(path: str | Path, state: State) -> None:
-    atomic_write(path, json.dumps(state.to_json(), separators=(",", ":")) + "\n")
+    atomic_write(path, json_dumps(state.to_json(), separators=(",", ":")) + "\n")
 
 
 def read_json(path: str | Path, missing: str | None = None) -> Any:
     """A JSON file's content; unreadable or malformed files are :class:`FormatError` (a missing
     one an :class:`InputError` with the message ``missing``, if given)."""
     try:
-        return json.loads(Path(path).read_text())
+        return json_loads(Path(path).read_text())
     except FileNotFoundError:
         if missing is None:
             raise FormatError(f"cannot read {path}: no such file") from None

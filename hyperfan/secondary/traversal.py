@@ -28,7 +28,6 @@ from collections import deque
 from typing import Any, Optional, Sequence
 
 from ..errors import InputError, InternalError
-from ..gc_pause import paused_garbage_collector
 from ..polyhedra.fan import Fan, FanCone, FanFacet
 from ..polyhedra.fan_builder import FanBuilder
 from ..surface.delaunay import PerturbedWeight, flip_to_delaunay
@@ -188,8 +187,7 @@ def secondary_fan(
     a self-test; :attr:`SurfaceFan.crossings` counts them).  ``progress(done, known)`` is
     called after each maximal cone (``known`` grows as cones are found).
     """
-    with paused_garbage_collector():
-        return _secondary_fan(surface, progress, cross_every_facet)
+    return _secondary_fan(surface, progress, cross_every_facet)
 
 
 def _secondary_fan(surface: DecoratedTriangulation, progress: ProgressCallback | None, cross_every_facet: bool) -> SurfaceFan:
