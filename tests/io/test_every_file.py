@@ -90,7 +90,7 @@ def test_every_fan_command_accepts_it(written, name, tmp_path, capsys):
     assert (tmp_path / "fan.png").read_bytes()[:4] == b"\x89PNG"
     out = capsys.readouterr().out
     if kind == "planar":  # six heights: the dual graph, one bistellar flip across each of its 21 walls
-        assert out.startswith("dual graph of 14 maximal cones") and "21 facet marks, 0 not 1" in out
+        assert out.startswith("dual graph of 14 maximal cones") and "(21 segments, 0 facet marks" in out  # issue 17: no "1" marks
     else:
         assert out.startswith("projection of 47 maximal cones")
 
