@@ -13,9 +13,9 @@ pytestmark = pytest.mark.usefixtures("matplotlib_available")
 
 @pytest.fixture(autouse=True)
 def _networkx():
-    from conftest import require_extra
+    from optional_packages import require_module
 
-    require_extra("networkx")
+    require_module("networkx", "pip install 'hyperfan[plot]' or bash scripts/setup")
 
 
 def _legend_texts(picture):
