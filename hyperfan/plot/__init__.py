@@ -10,6 +10,10 @@ they are missing.
     graph of the maximal cones (5 or more): :mod:`.fan_pictures`.
 ``write_fan_html(fan, "fan.html")``
     the interactive 3D view for 4 punctures, one self-contained HTML file: :mod:`.fan3d`.
+``statistics_picture(fan)``, ``triangulation_gallery(planar_fan)``, ``secondary_polytope_picture(planar_fan)``
+    rays per cone, flips per facet and orbit sizes (:mod:`.statistics`); the regular
+    triangulations and the secondary polytope of a planar fan (:mod:`.planar_pictures`); the
+    graphs of cones are :mod:`.graphs`.
 ``draw_surface(surface, "tri.png")``
     the glued triangles and the Poincaré disk with horocycles: :mod:`.surface_pictures`.
 ``FanSection``, ``face_projection``
@@ -24,7 +28,8 @@ from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["plot_fan", "write_fan_html", "fan_3d_figure", "draw_surface", "FanSection", "face_projection"]
+__all__ = ["plot_fan", "write_fan_html", "fan_3d_figure", "draw_surface", "FanSection", "face_projection",
+           "statistics_picture", "triangulation_gallery", "secondary_polytope_picture"]
 
 
 def __getattr__(name: str) -> Any:
@@ -40,6 +45,14 @@ def __getattr__(name: str) -> Any:
         from . import fan_geometry
 
         return getattr(fan_geometry, name)
+    if name == "statistics_picture":
+        from .statistics import statistics_picture
+
+        return statistics_picture
+    if name in ("triangulation_gallery", "secondary_polytope_picture"):
+        from . import planar_pictures
+
+        return getattr(planar_pictures, name)
     if name == "draw_surface":
         from .surface_pictures import draw_surface
 

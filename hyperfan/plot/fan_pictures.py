@@ -18,10 +18,12 @@ Which picture depends on the number ``n`` of punctures (the fan's ambient dimens
     needing several flips are filled red and marked with their number.  ``face="all"`` draws
     the four projections side by side.  The interactive 3D view is :mod:`.fan3d`.
 ``n >= 5``
-    The dual graph of the maximal cones: a node per cone, an edge per interior facet, edges
-    needing several flips red and labelled with the number; nodes with a facet in the
-    orthant's boundary drawn as squares.  Positions come from a spring layout started at the
-    spectral layout (deterministic).
+    The dual graph of the maximal cones (:mod:`.graphs`, laid out by networkx, with a legend):
+    nodes coloured by their number of rays, squares touching the orthant's boundary; only the
+    facets needing several flips (red, numbered) and those whose flips do not commute (dashed)
+    are marked.  ``graph="orbits"`` draws the cones modulo the symmetries instead, and a
+    section by fixed coordinates (:func:`hyperfan.polyhedra.section.fan_section`) is drawn like
+    a fan of four punctures.
 ``n <= 2``
     The section is a segment (n = 2, cut into intervals) or a point (n = 1).
 
