@@ -18,10 +18,12 @@ Which picture depends on the number ``n`` of punctures (the fan's ambient dimens
     needing several flips are filled red and marked with their number.  ``face="all"`` draws
     the four projections side by side.  The interactive 3D view is :mod:`.fan3d`.
 ``n >= 5``
-    The dual graph of the maximal cones: a node per cone, an edge per interior facet, edges
-    needing several flips red and labelled with the number; nodes with a facet in the
-    orthant's boundary drawn as squares.  Positions come from a spring layout started at the
-    spectral layout (deterministic).
+    The dual graph of the maximal cones (:mod:`.graphs`, laid out by networkx, with a legend):
+    nodes coloured by their number of rays, squares touching the orthant's boundary; only the
+    facets needing several flips (red, numbered) and those whose flips do not commute (dashed)
+    are marked.  ``graph="orbits"`` draws the cones modulo the symmetries instead, and a
+    section by fixed coordinates (:func:`hyperfan.polyhedra.section.fan_section`) is drawn like
+    a fan of four punctures.
 ``n <= 2``
     The section is a segment (n = 2, cut into intervals) or a point (n = 1).
 
@@ -46,6 +48,7 @@ __all__ = ["FanPicture", "plot_fan", "PALETTE", "SEVERAL_FLIPS_COLOUR"]
 # Light tints that stay apart in print and in grey; black outlines carry the structure.
 PALETTE = ["#a6cee3", "#fdbf6f", "#b2df8a", "#fb9a99", "#cab2d6", "#ffff99", "#d9d9d9", "#80cdc1", "#f4cae4", "#e6f5c9"]
 SEVERAL_FLIPS_COLOUR = "#b2182b"
+LABEL_LIMIT = 300  # cones lettered on a projection at most (beyond, labels would be specks)
 EDGE_COLOUR = "#222222"
 
 
@@ -61,6 +64,7 @@ class FanPicture:
     segments: int = 0
     key: list[str] = field(default_factory=list)
     insets: int = 0  # magnified insets of places with tiny cones
+    meta: dict = field(default_factory=dict)
 
     def save(self, path: str | Path, dpi: int = 200) -> None:
         """Write the picture (png, svg or pdf, by the suffix) atomically."""
@@ -101,6 +105,7 @@ def plot_fan(
     triangulations: bool = False,
     face: int | str = 3,
     title: str | None = None,
+    graph: str | None = None,
 ) -> FanPicture:
     """Draw the fan (a SurfaceFan, fan-file data or path) as described in the module docstring.
 
@@ -108,8 +113,13 @@ def plot_fan(
     ``"several"`` for those needing more than one, ``"none"``).  ``labels``: letter the
     cones.  ``triangulations``: add the key of the cones' triangulations (n = 3 and the dual
     graph).  ``face``: the puncture whose opposite face the n = 4 picture projects onto, or
-    ``"all"``.  ``output``: write the picture (png, svg or pdf, by the suffix).
+    ``"all"``.  ``graph``: ``"dual"`` or ``"orbits"`` draws that graph of the maximal cones
+    (:mod:`.graphs`) whatever the dimension.  ``fan`` may also be a section by fixed coordinates
+    (:func:`hyperfan.polyhedra.section.fan_section`), drawn like a fan of its free coordinates.
+    ``output``: write the picture (png, svg or pdf, by the suffix).
     """
+    if graph not in (None, "dual", "orbits"):
+        raise ValueError(f"graph must be 'dual' or 'orbits', not {graph!r}")
     if flips not in ("all", "several", "none"):
         raise ValueError(f"flips must be 'all', 'several' or 'none', not {flips!r}")
     data = FanSection.coerce(fan)
@@ -117,7 +127,11 @@ def plot_fan(
         flips = "none"  # a plain fan in the orthant: its facets know no flips
     n = data.ambient_dim
     heading = _title(data) if title is None else title
-    if data.planar:  # its cones live modulo the lineality space: no section by the simplex
+    if where := data.section_text():
+        heading += f"\nsection {where} of the fan in R^{data.cut.original.ambient_dim}: {len(data.cones)} cones meet it"
+    if graph is not None:
+        picture = _dual_graph(data, flips, labels, triangulations, heading, graph)
+    elif data.planar:  # its cones live modulo the lineality space: no section by the simplex
         picture = _dual_graph(data, flips, labels, triangulations, heading)
     elif n == 3:
         picture = _section_triangle(data, flips, labels, triangulations, heading)
@@ -277,7 +291,7 @@ def _projections(data: FanSection, flips: str, labels: bool, face: int | str, he
         raise ValueError(f"face must be a puncture 0..3 or 'all', not {face!r}")
     rows, columns = (2, 2) if len(faces) == 4 else (1, 1)
     fig, axes = plt.subplots(rows, columns, figsize=(6.4 * columns, 6.4 * rows), squeeze=False)
-    picture = FanPicture("projection", fig)
+    picture = FanPicture("projection", fig, meta={"legend_face": faces[0]})
     for ax, vertex in zip(axes.flat, faces):
         _projection(ax, data, vertex, flips, labels, picture)
     fig.suptitle(heading, fontsize=9)
@@ -293,35 +307,59 @@ def _projection(ax, data: FanSection, vertex: int, flips: str, labels: bool, pic
         return to_page(face_projection(points[i], vertex), TRIANGLE)  # type: ignore[return-value]
 
     polytopes = data.section_polytopes()
-    # faces needing several flips, filled
+    # faces needing several flips: filled, outlined, and their numbers in white boxes
     counts = data.facet_flip_counts()
+    several = 0
     for rays, sides in counts.items():
         if max(sides) <= 1:
             continue
+        several += 1
         polytope = next(p for p in polytopes if rays <= set(p.rays))
         ordered = next(f for f in polytope.faces if set(f) == rays)
         pts = [page(i) for i in ordered]
-        ax.add_patch(plt.Polygon(pts, closed=True, fc=SEVERAL_FLIPS_COLOUR, alpha=0.08, ec="none", zorder=1))
+        ax.add_patch(plt.Polygon(pts, closed=True, fc=SEVERAL_FLIPS_COLOUR, alpha=0.16, ec=SEVERAL_FLIPS_COLOUR,
+                                 lw=0.6, zorder=1))
         picture.polygons.append(("facet", pts))
         if flips != "none":
             x = sum(p[0] for p in pts) / len(pts)
             y = sum(p[1] for p in pts) / len(pts)
             text = str(max(sides)) if len(set(sides)) == 1 else "/".join(map(str, sides))
-            ax.text(x, y, text, fontsize=5, ha="center", va="center", color=SEVERAL_FLIPS_COLOUR, alpha=0.8, zorder=5)
+            ax.text(x, y, text, fontsize=5.5, ha="center", va="center", color=SEVERAL_FLIPS_COLOUR, zorder=6,
+                    bbox=dict(boxstyle="round,pad=0.12", fc="white", ec=SEVERAL_FLIPS_COLOUR, lw=0.4, alpha=0.9))
             picture.facet_marks.append(text)
     edges = data.section_edges()
-    for a, b in edges:
-        depth = float(points[a][vertex] + points[b][vertex]) / 2  # 0 on the face, 1 at the viewer
-        (x0, y0), (x1, y1) = page(a), page(b)
-        ax.plot([x0, x1], [y0, y1], color=EDGE_COLOUR, lw=0.35 + 0.9 * depth, alpha=0.3 + 0.7 * depth, zorder=2)
+    from matplotlib.collections import LineCollection
+
+    depths = [float(points[a][vertex] + points[b][vertex]) / 2 for a, b in edges]  # 0 on the face, 1 at the viewer
+    ax.add_collection(LineCollection([(page(a), page(b)) for a, b in edges], linewidths=[0.35 + 0.9 * d for d in depths],
+                                     colors=[(0.133, 0.133, 0.133, 0.3 + 0.7 * d) for d in depths], zorder=2,
+                                     label="edges"))
     picture.segments += len(edges)
-    if labels:
-        for poly in polytopes:  # label cones whose vertex sits at the projected puncture's side
+    if labels and len(polytopes) > LABEL_LIMIT:
+        labels = False
+        ax.text(0.5, -0.05, f"{len(polytopes)} cones: too many to letter here; the 3D view (-o X.html) names each on hover",
+                fontsize=6, ha="center", color="#555555")
+    if labels:  # every cone, at its projected centre, moved aside (with a leader line) where labels would overlap
+        anchors = []
+        for poly in polytopes:
             centre = [sum(points[i][k] for i in poly.rays) / len(poly.rays) for k in range(4)]
-            if float(centre[vertex]) < 0.05:
-                x, y = to_page(face_projection(centre, vertex), TRIANGLE)
-                ax.text(x, y, poly.label, fontsize=6, ha="center", va="center", color="#555555", zorder=4)
-                picture.cone_labels.append(poly.label)
+            anchors.append((poly.label, to_page(face_projection(centre, vertex), TRIANGLE)))
+        for label, (x, y), (lx, ly) in place_labels(anchors, 0.015, 0.02):
+            if (lx, ly) != (x, y):
+                ax.plot([x, lx], [y, ly], color="#777777", lw=0.3, zorder=4)
+                ax.plot([x], [y], marker="o", ms=0.8, color="#555555", zorder=4)
+            ax.text(lx, ly, label, fontsize=4.8, ha="center", va="center", color="#222222", zorder=7,
+                    bbox=dict(boxstyle="square,pad=0.05", fc="white", ec="none", alpha=0.75))
+            picture.cone_labels.append(label)
+    if several and vertex == (picture.meta.get("legend_face", vertex)):
+        from matplotlib.lines import Line2D
+        from matplotlib.patches import Patch
+
+        handles = [Patch(fc=SEVERAL_FLIPS_COLOUR, alpha=0.35, ec=SEVERAL_FLIPS_COLOUR,
+                         label=f"faces needing several flips ({several}); a/b: flips from each side"),
+                   Line2D([], [], color=EDGE_COLOUR, lw=1.2, label="edges: darker and thicker nearer the viewer"),
+                   Line2D([], [], color="#777777", lw=0.5, marker="o", ms=2, label="leader line: label of a small cone")]
+        ax.legend(handles=handles, loc="upper left", fontsize=6, frameon=False, bbox_to_anchor=(0.0, 0.0), ncols=2)
     for corner, v in zip(TRIANGLE, others):
         dx, dy = corner[0] - 0.5, corner[1] - math.sqrt(3) / 6
         ax.text(corner[0] + 0.06 * dx, corner[1] + 0.06 * dy, f"$w_{v}$", ha="center", va="center", fontsize=12)
@@ -333,72 +371,49 @@ def _projection(ax, data: FanSection, vertex: int, flips: str, labels: bool, pic
     ax.axis("off")
 
 
-# -- five and more punctures: the dual graph -------------------------------------------------
+def place_labels(anchors: list[tuple[str, tuple[float, ...]]], height: float, char_width: float
+                 ) -> list[tuple[str, tuple[float, float], tuple[float, float]]]:
+    """Positions for labels that do not overlap: each label (its box ``len * char_width`` by
+    ``height``, page units) at its anchor if free, else at the nearest free place on rings
+    around it (greedy, labels placed in order of their anchors from the left).  Returns
+    ``(label, anchor, position)``."""
+    placed: list[tuple[float, float, float, float]] = []
+
+    def free(x: float, y: float, w: float) -> bool:
+        return all(abs(x - px) * 2 >= w + pw or abs(y - py) * 2 >= height + ph for px, py, pw, ph in placed)
+
+    out = []
+    for label, anchor in sorted(anchors, key=lambda item: (item[1][0], item[1][1])):
+        x, y = float(anchor[0]), float(anchor[1])
+        w = char_width * max(len(label), 1) * 0.62 + 0.004
+        spot = (x, y)
+        if not free(x, y, w):
+            for ring in range(1, 40):
+                radius = ring * height * 0.9
+                candidates = [(x + radius * math.cos(a * math.pi / 8), y + radius * math.sin(a * math.pi / 8)) for a in range(16)]
+                good = [c for c in candidates if free(c[0], c[1], w)]
+                if good:
+                    spot = good[0]
+                    break
+        placed.append((spot[0], spot[1], w, height))
+        out.append((label, (x, y), spot))
+    return out
 
 
-def dual_graph_layout(count: int, edges: list[tuple[int, int, int]], iterations: int = 300) -> list[tuple[float, float]]:
-    """Spring layout (Fruchterman-Reingold) from the spectral layout; deterministic."""
-    np = __import__("numpy")
-    if count == 1:
-        return [(0.0, 0.0)]
-    laplacian = np.zeros((count, count))
-    for a, b, _ in edges:
-        laplacian[a, b] = laplacian[b, a] = -1.0
-    laplacian[np.diag_indices(count)] = -laplacian.sum(axis=1)
-    _, vectors = np.linalg.eigh(laplacian)
-    pos = vectors[:, 1:3].copy() if count > 2 else np.array([[0.0, 0.0], [1.0, 0.0]])
-    pos += 1e-3 * np.arange(count)[:, None] / count
-    pos /= max(np.abs(pos).max(), 1e-9)
-    k = 1.0 / math.sqrt(count)
-    temperature = 0.1
-    pairs = np.array([(a, b) for a, b, _ in edges], dtype=int).reshape(-1, 2)
-    for _ in range(iterations):
-        delta = pos[:, None, :] - pos[None, :, :]
-        dist = np.maximum(np.linalg.norm(delta, axis=2), 1e-6)
-        force = (delta / dist[..., None] * (k * k / dist)[..., None]).sum(axis=1)
-        if len(pairs):
-            d = pos[pairs[:, 0]] - pos[pairs[:, 1]]
-            length = np.maximum(np.linalg.norm(d, axis=1), 1e-6)
-            pull = d * (length / k)[:, None]
-            np.add.at(force, pairs[:, 0], -pull)
-            np.add.at(force, pairs[:, 1], pull)
-        size = np.maximum(np.linalg.norm(force, axis=1), 1e-9)
-        pos += force / size[:, None] * np.minimum(size, temperature)[:, None]
-        temperature *= 0.985
-    pos -= pos.mean(axis=0)
-    pos /= max(np.abs(pos).max(), 1e-9)
-    return [tuple(map(float, p)) for p in pos]
+# -- five and more punctures: graphs of the cones ---------------------------------------------
 
 
-def _dual_graph(data: FanSection, flips: str, labels: bool, triangulations: bool, heading: str) -> FanPicture:
-    plt = pyplot()
-    edges = data.dual_graph()
-    pos = dual_graph_layout(len(data.cones), edges)
-    fig, ax = plt.subplots(figsize=(7.5, 7.5))
-    picture = FanPicture("dual graph", fig)
-    for a, b, count in edges:
-        several = count > 1
-        (x0, y0), (x1, y1) = pos[a], pos[b]
-        ax.plot([x0, x1], [y0, y1], color=SEVERAL_FLIPS_COLOUR if several else "#888888", lw=1.6 if several else 0.6, zorder=1)
-        if flips == "all" or (flips == "several" and several):
-            ax.text((x0 + x1) / 2, (y0 + y1) / 2, str(count), fontsize=5, ha="center", va="center",
-                    color=SEVERAL_FLIPS_COLOUR if several else "#444444", zorder=3)
-            picture.facet_marks.append(str(count))
-    picture.segments = len(edges)
-    boundary = [any(f.neighbour is None for f in c.facets) for c in data.cones]
-    colours = greedy_colouring(len(data.cones), edges)
-    size = max(2.0, min(9.0, 200 / math.sqrt(len(data.cones) + 1) / 3))
-    for index, (x, y) in enumerate(pos):
-        ax.plot([x], [y], marker="s" if boundary[index] else "o", ms=size * 1.6, mfc=PALETTE[colours[index] % len(PALETTE)],
-                mec=EDGE_COLOUR, mew=0.5, zorder=2)
-        if labels:
-            ax.text(x, y, data.labels[index], fontsize=max(3.0, size * 0.6), ha="center", va="center", zorder=4)
-            picture.cone_labels.append(data.labels[index])
-    ax.set_aspect("equal")
-    ax.axis("off")
-    where = (f"{data.ambient_dim} points)" if data.planar
-             else f"{data.ambient_dim} punctures): squares touch the orthant's boundary")
-    ax.set_title(heading + f"\ndual graph of the maximal cones ({where}", fontsize=8)
+def _dual_graph(data: FanSection, flips: str, labels: bool, triangulations: bool, heading: str,
+                graph: str = "dual") -> FanPicture:
+    from . import graphs
+
+    where = f" ({data.ambient_dim} points)" if data.planar else ""
+    draw = graphs.orbit_graph if graph == "orbits" else graphs.dual_graph
+    fig, record = draw(data, labels=labels, heading=heading + where)
+    picture = FanPicture("orbit graph" if graph == "orbits" else "dual graph", fig)
+    picture.segments = record["segments"]
+    picture.facet_marks = record["marks"] if flips != "none" else []
+    picture.cone_labels = record["labels"]
     if triangulations:
         picture.key = [f"{data.labels[i]}: {data.triangulation_text(i)}" for i in range(len(data.cones))]
     return picture
