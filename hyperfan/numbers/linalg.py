@@ -69,10 +69,18 @@ def project_orthogonally(
     """
     if not subspace:
         return [primitive_integer_vector(v) for v in vectors]
+    vectors = [tuple(v) for v in vectors]
+    # A vector orthogonal to the subspace is its own projection (the usual case: the rays of
+    # a fan's cones are projected already); one integer product finds the integer ones.
+    integral = [i for i, v in enumerate(vectors) if all(type(x) is int for x in v)]
+    orthogonal = {i for i, row in zip(integral, products([vectors[i] for i in integral], subspace)) if not any(row)}
     basis = flint.fmpq_mat([list(b) for b in subspace])  # k x n
     gram_inverse = (basis * basis.transpose()).inv()  # k x k
     result = []
-    for v in vectors:
+    for index, v in enumerate(vectors):
+        if index in orthogonal:
+            result.append(primitive_integer_vector(v))
+            continue
         column = flint.fmpq_mat([[x] for x in v])
         coeffs = gram_inverse * (basis * column)
         projected = column - basis.transpose() * coeffs
