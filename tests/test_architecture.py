@@ -17,9 +17,9 @@ ROOT = Path(__file__).resolve().parent.parent
 ARCHITECTURE = ROOT / "docs" / "architecture.md"
 
 # The layers in the order of the data flow; a layer may import those before it.  The
-# shared small modules (errors, cached, progress) may be imported by everyone.
+# shared small modules (errors, cached, progress, limits) may be imported by everyone.
 LAYERS = ["numbers", "surface", "polyhedra", "secondary|planar", "io", "cli|plot|bench"]
-SHARED = {"errors", "cached", "progress", "files"}
+SHARED = {"errors", "cached", "progress", "files", "limits"}
 
 
 def named_paths(text: str) -> list[str]:
