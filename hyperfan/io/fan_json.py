@@ -210,6 +210,7 @@ def _surface_fan(data: dict[str, Any]) -> Fan:
     surface = from_data(data["surface"])
     n = surface.num_punctures
     rays = [tuple(int(x) for x in r) for r in data["rays"]]
+    index = {r: i for i, r in enumerate(rays)}
     cones = []
     for c in data["cones"]:
         facets = [
@@ -217,7 +218,6 @@ def _surface_fan(data: dict[str, Any]) -> Fan:
             for f in c["facets"]
         ]
         cone = Cone([rays[i] for i in c["rays"]], (), [f.normal for f in facets], n)
-        index = {r: i for i, r in enumerate(rays)}
         cones.append(FanCone(cone, tuple(index[r] for r in cone.rays), facets, triangulation_of(c["triangulation"], surface.backend), tuple(c["removed_edges"])))
     return SurfaceFan(surface, rays, cones)
 

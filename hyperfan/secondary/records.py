@@ -10,6 +10,7 @@ file holds (:mod:`hyperfan.io.stream`), and what an orbit representative is
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Any, Optional
 
 from ..numbers import get_backend
@@ -82,6 +83,13 @@ class ConeRecord:
         )
 
 
+@lru_cache(maxsize=1 << 16)
+def _parsed_length(numbers: Any, text: Any) -> Any:
+    # The cones of a fan share most of their lengths (a flip changes one), and parsing a
+    # fraction string is most of the time of reading a cone; the numbers are immutable.
+    return numbers.parse(text)
+
+
 def triangulation_of(data: dict[str, Any] | DecoratedTriangulation, backend: Any) -> DecoratedTriangulation:
     """A record's triangulation.  Records are hyperfan's own output (``to_data`` of a valid
     triangulation, punctures explicit), so the validation of ``from_data`` is skipped: reading
@@ -91,7 +99,7 @@ def triangulation_of(data: dict[str, Any] | DecoratedTriangulation, backend: Any
     if "punctures" not in data:
         return from_data(data, backend)
     numbers = get_backend(backend)
-    lengths = [numbers.parse(x) for x in data["lengths"]]
+    lengths = [_parsed_length(numbers, x) if type(x) is str else numbers.parse(x) for x in data["lengths"]]
     return DecoratedTriangulation(parse_cycles(data["triangulation"]), lengths, data["punctures"], numbers, check=False)
 
 

@@ -47,11 +47,15 @@ def edge_of(h: HalfEdge) -> int:
 
 
 _CYCLE = re.compile(r"\(([^()]*)\)")
+_LABEL = re.compile(r"(~?)(\d+)")
+_WELL_FORMED = re.compile(r"(?:\(~?[0-9]+(?:,~?[0-9]+)*\))+")
 
 
 def parse_cycles(text: str) -> list[list[int]]:
     """Read cycle notation such as ``"(0,1,2)(~0,~2,~1)"`` into lists of signed half-edges."""
     stripped = text.strip()
+    if _WELL_FORMED.fullmatch(stripped):  # the fast path, for the 10^4-10^5 cones of a fan file
+        return [[int(t) if t[0] != "~" else ~int(t[1:]) for t in body.split(",")] for body in stripped[1:-1].split(")(")]
     if not stripped:
         raise TriangulationError("the triangulation is empty: it has no faces")
     rest = _CYCLE.sub("", stripped).strip()
@@ -62,7 +66,7 @@ def parse_cycles(text: str) -> list[list[int]]:
         face = []
         for token in body.split(","):
             token = token.strip()
-            match = re.fullmatch(r"(~?)(\d+)", token)
+            match = _LABEL.fullmatch(token)
             if match is None:
                 raise TriangulationError(f"face {number} '({body})': {token!r} is not a half-edge label like 3 or ~3")
             e = int(match.group(2))
