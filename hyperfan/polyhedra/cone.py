@@ -26,12 +26,12 @@ from __future__ import annotations
 from typing import Any, Iterable, Sequence
 
 from ..cached import cached_property
-from ..errors import InputError
+from ..errors import InputError, InternalError
 from ..numbers import dot, primitive_integer_vector
 from ..numbers.linalg import canonical_basis, kernel, project_orthogonally, rank
 from ..numbers.signs import facet_candidates, tight_masks
 from ..numbers.text import format_vectors
-from .double_description import orthant_incidences, unit_vectors
+from .double_description import orthant_incidences, pointed_cone_incidences, unit_vectors
 from .face_lattice import FaceLattice, bit_indices, build_face_lattice, cone_faces
 
 IntVector = tuple[int, ...]
@@ -109,6 +109,39 @@ class Cone:
         lin_list, ambient_dim = _integer_vectors(lineality, ambient_dim, "lineality vector")
         if ambient_dim is None:
             raise InputError("a cone without rays needs its ambient dimension")
+        if not lin_list:
+            fast = cls._full_dimensional_pointed(ray_list, ambient_dim)
+            if fast is not None:
+                return fast
+        return cls._from_rays_cdd(ray_list, lin_list, ambient_dim)
+
+    @classmethod
+    def _full_dimensional_pointed(cls, rays: list[IntVector], ambient_dim: int) -> "Cone | None":
+        # The facets of a full-dimensional pointed cone(R) are the extreme rays of its dual
+        # {y : <y, r> >= 0 for r in R}, a pointed full-dimensional cone when R has full rank:
+        # the compiled double description gives them, and the zero sets say which r are
+        # extreme (r is, iff no other ray lies on every facet through r).  None when R does
+        # not have full rank or cone(R) is not pointed (some r has no facet missing it).
+        distinct = sorted({r for r in rays if any(r)})
+        if len(distinct) < ambient_dim:
+            return None
+        try:
+            normals, masks = pointed_cone_incidences(distinct, ambient_dim)
+        except InternalError:
+            return None
+        everything = (1 << len(normals)) - 1
+        if not normals or everything in masks:
+            return None
+        extreme = [
+            r for i, r in enumerate(distinct)
+            if not any(j != i and masks[j] & masks[i] == masks[i] for j in range(len(distinct)))
+        ]
+        cone = cls(extreme, (), normals, ambient_dim)
+        cone.__dict__["dim"] = ambient_dim
+        return cone
+
+    @classmethod
+    def _from_rays_cdd(cls, ray_list: list[IntVector], lin_list: list[IntVector], ambient_dim: int) -> "Cone":
         from . import cdd_adapter
 
         ineqs, eqs = cdd_adapter.inequalities_of(ray_list, lin_list, ambient_dim)

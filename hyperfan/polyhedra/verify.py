@@ -381,6 +381,13 @@ def verify(fan: Fan, support: Any = None, progress: ProgressCallback | None = No
     cones = fan.maximal_cones
     active: list[int] = []
     keys: dict[tuple, int] = {}
+    known: dict[IntVector, bool] = {}  # the cones share their rays: each is tested once
+
+    def inside(r: IntVector) -> bool:
+        if r not in known:
+            known[r] = target.contains(r)
+        return known[r]
+
     for k, cone in enumerate(cones):
         if cone.lineality != fan.lineality:
             extra = next(v for v in cone.lineality if not Cone.from_rays([], fan.lineality, ambient_dim=fan.ambient_dim).contains(v))
@@ -391,7 +398,7 @@ def verify(fan: Fan, support: Any = None, progress: ProgressCallback | None = No
             continue
         keys[cone.key] = k
         if target is not None:
-            outside = next((r for r in [*cone.rays, *cone.lineality, *(tuple(-x for x in v) for v in cone.lineality)] if not target.contains(r)), None)
+            outside = next((r for r in [*cone.rays, *cone.lineality, *(tuple(-x for x in v) for v in cone.lineality)] if not inside(r)), None)
             if outside is not None:
                 check.add(OUTSIDE, (k,), outside, f"cone {k} {check.rays_text(k)} contains {list(outside)}, which is not in the support")
                 continue
