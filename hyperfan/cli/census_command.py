@@ -5,9 +5,11 @@ from __future__ import annotations
 import argparse
 import json
 from dataclasses import asdict
+from pathlib import Path
 
 from ..secondary.census import format_table, read_spec, run_census
 from ..io.atomic import atomic_write
+from .arguments import positive_int
 from .progress import add_quiet_argument
 
 
@@ -22,7 +24,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "non-commuting flips, triangulations met with lower-dimensional or empty cones, polytopality certificate.",
     )
     census.add_argument("spec", help="census spec file (JSON; the format: docs/census.md)")
-    census.add_argument("-j", "--jobs", type=int, help="worker processes (default: the spec's \"jobs\", else 1)")
+    census.add_argument("-j", "--jobs", type=positive_int, help="worker processes (default: the spec's \"jobs\", else 1)")
     census.add_argument("-o", "--output", help="also write the rows as JSON to this file")
     census.add_argument("--markdown", help="also write the table to this Markdown file")
     add_quiet_argument(census)
@@ -30,7 +32,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from ..io.atomic import check_paths
+
+    check_paths({"the spec": args.spec}, {"-o": args.output, "--markdown": args.markdown})
     spec = read_spec(args.spec)
+    listed = [e["file"] for e in spec["surfaces"] if isinstance(e, dict) and isinstance(e.get("file"), str)]
+    inputs = {f"the surface file {name} of the spec": name for name in listed}
+    inputs.update({f"the surface file {name} of the spec ": str(Path(spec["_folder"]) / name) for name in listed})
+    check_paths(inputs, {"-o": args.output, "--markdown": args.markdown})
     with args.phases.phase("census", "surfaces") as progress:
         rows = run_census(spec, jobs=args.jobs, progress=progress)
     table = format_table(rows)

@@ -21,13 +21,13 @@ Three formats, all JSON (see ``docs/formats.md``):
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Any, Mapping
 
 from ..errors import FormatError, InputError, LengthError, TriangulationError
+from ..limits import load_json
 from ..numbers import format_rational, parse_rational
-from ..numbers.text import json_dumps, json_loads
+from ..numbers.text import json_dumps
 from .triangulation import DecoratedTriangulation, half_edge_label
 
 __all__ = ["FORMATS", "detect_format", "from_data", "to_data", "read_surface", "write_surface", "dumps"]
@@ -87,10 +87,7 @@ def read_surface(path: str | Path, backend: Any = None) -> DecoratedTriangulatio
         raise FormatError(f"cannot read {path}: {error.strerror}") from None
     except UnicodeDecodeError as error:
         raise FormatError(f"{path}: not a text file (byte {error.start} is not UTF-8); a surface file is JSON") from None
-    try:
-        data = json_loads(text)
-    except json.JSONDecodeError as error:
-        raise FormatError(f"{path}: malformed JSON at line {error.lineno}, column {error.colno}: {error.msg}") from None
+    data = load_json(text, str(path))
     try:
         return from_data(data, backend)
     except InputError as error:
