@@ -9,7 +9,7 @@ from pathlib import Path
 
 from ..secondary.census import format_table, read_spec, run_census
 from ..io.atomic import atomic_write
-from .arguments import positive_int
+from .arguments import check_jobs, positive_int
 from .progress import add_quiet_argument
 
 
@@ -25,6 +25,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     census.add_argument("spec", help="census spec file (JSON; the format: docs/census.md)")
     census.add_argument("-j", "--jobs", type=positive_int, help="worker processes (default: the spec's \"jobs\", else 1)")
+    census.add_argument("--oversubscribe", action="store_true", help="allow more jobs than cores")
     census.add_argument("-o", "--output", help="also write the rows as JSON to this file")
     census.add_argument("--markdown", help="also write the table to this Markdown file")
     add_quiet_argument(census)
@@ -40,6 +41,8 @@ def run(args: argparse.Namespace) -> int:
     inputs = {f"the surface file {name} of the spec": name for name in listed}
     inputs.update({f"the surface file {name} of the spec ": str(Path(spec["_folder"]) / name) for name in listed})
     check_paths(inputs, {"-o": args.output, "--markdown": args.markdown})
+    check_jobs(args.jobs if args.jobs is not None else int(spec.get("jobs", 1)), args.oversubscribe,
+               "--jobs" if args.jobs is not None else "the spec's jobs")
     with args.phases.phase("census", "surfaces") as progress:
         rows = run_census(spec, jobs=args.jobs, progress=progress)
     table = format_table(rows)

@@ -9,7 +9,7 @@ import shlex
 
 from ..errors import InputError
 from ..io import write_fan
-from .arguments import seconds
+from .arguments import seconds, check_jobs
 
 __all__ = ["add_scale_arguments", "uses_scale", "run_scale", "check_scale_paths"]
 
@@ -105,13 +105,8 @@ def run_scale(surface, args: argparse.Namespace, phases) -> int:
         raise InputError("--resume needs --checkpoint PATH")
     if args.jobs < 1:
         raise InputError(f"--jobs must be at least 1, got {args.jobs}")
-    from ..secondary.parallel import available_cores
-
-    if args.jobs > available_cores() and not args.oversubscribe and args.dask in (None, "", "local"):
-        raise InputError(
-            f"--jobs {args.jobs} is more than the {available_cores()} cores this process may use; "
-            "pass --oversubscribe to run that many workers anyway"
-        )
+    if args.dask in (None, "", "local"):
+        check_jobs(args.jobs, args.oversubscribe)
     reverse = args.reverse_search or args.jobs > 1 or args.dask is not None or args.checkpoint or args.resume
     if args.symmetry and reverse:
         raise InputError("--symmetry runs its own orbit traversal, serially; leave out --jobs, --dask, --checkpoint, --resume")

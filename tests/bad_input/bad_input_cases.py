@@ -356,6 +356,8 @@ BAD_ARGUMENTS: list[tuple[str, list[str], str]] = [
     ("planar-lower-max-cones", ["planar", "{points}", "--max-cones", "3"], "--max-cones"),
     ("census-jobs-zero", ["census", "{spec}", "--jobs", "0"], "--jobs"),
     ("census-jobs-word", ["census", "{spec}", "--jobs", "abc"], "--jobs"),
+    ("census-jobs-past-cores", ["census", "{spec}", "--jobs", "4096"], "--oversubscribe"),
+    ("fan-jobs-past-cores", ["fan", "{surface}", "--jobs", "4096"], "--oversubscribe"),
     ("census-missing-spec", ["census", "{dir}/nowhere.json"], "nowhere.json"),
     ("cone-missing-file", ["cone", "{dir}/nowhere.json"], "nowhere.json"),
     ("convert-bad-format", ["convert", "{surface}", "--to", "xml"], "--to"),
