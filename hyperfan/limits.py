@@ -32,7 +32,6 @@ from __future__ import annotations
 import json
 import re
 import sys
-from dataclasses import dataclass
 from typing import Any
 
 from .errors import FormatError, InputError
@@ -51,13 +50,17 @@ __all__ = [
 ]
 
 
-@dataclass
 class Limits:
-    """The limits in force (see the module docstring)."""
+    """The limits in force (see the module docstring).  A plain class, not a dataclass: this
+    module is on every command's start-up path, and ``dataclasses`` costs ~8 ms to import."""
 
-    digits: int = 200_000
-    dimension: int = 100
-    cones: int = 2_000_000
+    __slots__ = ("digits", "dimension", "cones")
+
+    def __init__(self, digits: int = 200_000, dimension: int = 100, cones: int = 2_000_000):
+        self.digits, self.dimension, self.cones = digits, dimension, cones
+
+    def __repr__(self) -> str:
+        return f"Limits(digits={self.digits}, dimension={self.dimension}, cones={self.cones})"
 
 
 LIMITS = Limits()
