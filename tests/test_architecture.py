@@ -19,7 +19,7 @@ ARCHITECTURE = ROOT / "docs" / "architecture.md"
 # The layers in the order of the data flow; a layer may import those before it.  The
 # shared small modules (errors, cached, progress, limits) may be imported by everyone.
 LAYERS = ["numbers", "surface", "polyhedra", "secondary|planar", "io", "cli|plot|bench"]
-SHARED = {"errors", "cached", "progress", "files", "limits"}
+SHARED = {"errors", "cached", "progress", "limits"}
 
 
 def named_paths(text: str) -> list[str]:
