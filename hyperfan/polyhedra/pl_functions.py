@@ -1,0 +1,258 @@
+"""Continuous piecewise linear functions on a fan, by propagation: the exact sparse solve of
+the cone relations.
+
+A function linear on every maximal cone is given by its values h_r at the rays.  On a cone
+whose rays span a space of dimension d - |perp| (perp: the lineality space and the support's
+equations, where the function is 0), the values at d - |perp| independent rays determine
+``v_C`` and so the values at all its other rays.  :func:`propagation_plan` orders the cones so
+that, as far as possible, each cone is entered with enough known rays: a greedy order
+(the cone whose known rays have the highest rank first), choosing a *free* ray only when no
+cone is determined.  The free rays' values are the parameters.
+
+A free ray can be a bad choice: its value may be forced by a cycle of cones met later (a
+*conflict*; the generic six-punctured sphere has one among 112 free rays).  A second pass
+modulo the prime :data:`PRIME`, with the values as vectors of coefficients of the free
+parameters (NumPy), finds the conflicts as residuals ``h_r - <v_C, r>`` at rays already known
+when a cone is entered, and picks, by elimination, the free parameters they determine
+(``plan.solved``).  The exact pass (:func:`extend`, FLINT's ``fmpq``) then propagates the given
+values at the other free rays, keeps the solved parameters as symbols (each value an affine
+function of them), solves the residual equations for them exactly and substitutes.  Nothing
+modulo the prime is trusted: a wrong guess (a rank that drops modulo the prime) makes
+:func:`extend` return ``None``, and every result is checked exactly by the caller.
+
+Cost: one d x d solve per cone, and per ray of the cone one scalar product (times the number
+of solved parameters plus one): linear in the fan, where the dense elimination of the
+relations (about n^3 for n rays) or a sparse one in the natural order (fill-in) are not.
+Written by hand: FLINT has no sparse exact solver, and what the fan gives for free (an order
+in which each step is a small solve) is what a general sparse solver would have to find.
+"""
+
+from __future__ import annotations
+
+import heapq
+from dataclasses import dataclass
+from typing import Any, Optional, Sequence
+
+import flint
+
+from ..numbers.linalg import to_fmpq
+
+IntVector = tuple[int, ...]
+
+__all__ = ["Plan", "propagation_plan", "extend", "PRIME"]
+
+PRIME = 67108859  # 2^26 - 5: products of d of them stay below 2^63 for d up to 2048 (NumPy int64)
+
+
+@dataclass(frozen=True)
+class Plan:
+    """The order of the cones (``order``), each with its basis rays (``basis[k]``, after the
+    ``perp`` vectors), the rays it determines (``determined[k]``) and those known before,
+where the function must agree (``checked[k]``); the free rays (in order
+    of choice) and the indices (into ``free``) of those whose values are solved for."""
+
+    order: tuple[int, ...]
+    basis: tuple[tuple[int, ...], ...]
+    determined: tuple[tuple[int, ...], ...]
+    checked: tuple[tuple[int, ...], ...]
+    free: tuple[int, ...]
+    solved: tuple[int, ...]
+    perp: tuple[IntVector, ...]
+
+
+class _Echelon:
+    """An echelon basis modulo :data:`PRIME` of some vectors, for independence tests."""
+
+    __slots__ = ("rows",)
+
+    def __init__(self, vectors: Sequence[Sequence[int]] = ()):
+        self.rows: list[tuple[int, list[int]]] = []
+        for v in vectors:
+            self.add(v)
+
+    def add(self, vector: Sequence[int]) -> bool:
+        """Add ``vector`` (entries modulo the prime) if it is independent; say whether it was."""
+        v = list(vector)
+        for col, row in self.rows:
+            c = v[col]
+            if c:
+                v = [(a - c * b) % PRIME for a, b in zip(v, row)]
+        for col, x in enumerate(v):
+            if x:
+                inverse = pow(x, -1, PRIME)
+                self.rows.append((col, [y * inverse % PRIME for y in v]))
+                return True
+        return False
+
+
+def propagation_plan(rays: Sequence[IntVector], cone_rays: Sequence[frozenset[int]], perp: Sequence[IntVector]) -> Optional[Plan]:
+    """The propagation order (see the module docstring), or None if some cone never gets a
+    basis (its rays do not span a space of dimension d - |perp| modulo the prime)."""
+    import numpy
+
+    n, count = len(rays), len(cone_rays)
+    if not count:
+        return None
+    d = len(rays[0]) if rays else len(perp[0])
+    modular = [tuple(x % PRIME for x in r) for r in rays]
+    perp_modular = [tuple(x % PRIME for x in v) for v in perp]
+    cones = [sorted(c) for c in cone_rays]
+    ray_cones: list[list[int]] = [[] for _ in range(n)]
+    for k, c in enumerate(cones):
+        for r in c:
+            ray_cones[r].append(k)
+    echelons = [_Echelon(perp_modular) for _ in range(count)]
+    basis: list[list[int]] = [[] for _ in range(count)]
+    determined: list[list[int]] = [[] for _ in range(count)]
+    done = [False] * count
+    known = [False] * n
+    free: list[int] = []
+    heap: list[tuple[int, int]] = [(-len(echelons[0].rows), 0)]
+
+    def learn(r: int, skip: int) -> None:
+        known[r] = True
+        for k in ray_cones[r]:
+            if k != skip and not done[k] and len(echelons[k].rows) < d and echelons[k].add(modular[r]):
+                basis[k].append(r)
+                heapq.heappush(heap, (-len(echelons[k].rows), k))
+
+    order: list[int] = []
+    while len(order) < count:
+        if not heap:  # a part not reached through shared rays: start again there
+            heap.append((-len(echelons[done.index(False)].rows), done.index(False)))
+        rank, k = heapq.heappop(heap)
+        if done[k] or -rank != len(echelons[k].rows):
+            continue
+        for r in cones[k]:
+            if len(echelons[k].rows) == d:
+                break
+            if not known[r] and echelons[k].add(modular[r]):
+                basis[k].append(r)
+                free.append(r)
+                learn(r, k)
+        if len(echelons[k].rows) != d:
+            return None
+        done[k] = True
+        order.append(k)
+        for r in cones[k]:
+            if not known[r]:
+                determined[k].append(r)
+                learn(r, k)
+    checked = [tuple(r for r in cones[k] if r not in basis[k] and r not in determined[k]) for k in range(count)]
+    solved = _conflicts(modular, perp_modular, order, basis, determined, checked, free, numpy)
+    return Plan(tuple(order), tuple(map(tuple, basis)), tuple(map(tuple, determined)), tuple(checked), tuple(free), solved, tuple(map(tuple, perp)))
+
+
+def _conflicts(modular: list[IntVector], perp: list[IntVector], order: list[int], basis: list[list[int]],
+               determined: list[list[int]], checked: list[tuple[int, ...]], free: list[int], numpy: Any) -> tuple[int, ...]:
+    """The second pass modulo the prime: the free parameters that the residual equations
+    determine (pivots of their echelon form, latest parameters first)."""
+    m = len(free)
+    values = numpy.zeros((len(modular), m), dtype=numpy.int64)
+    for i, r in enumerate(free):
+        values[r, i] = 1
+    ray_matrix = numpy.array(modular, dtype=numpy.int64)
+    perp_rows = numpy.zeros((len(perp), m), dtype=numpy.int64)
+    echelon: list[tuple[int, Any]] = []  # (pivot column, row with 1 there)
+    for k in order:
+        rows = [*perp, *(modular[r] for r in basis[k])]
+        inverse = flint.nmod_mat(len(rows), len(rows), [x for row in rows for x in row], PRIME).inv().entries()
+        inverse = numpy.array([int(x) for x in inverse], dtype=numpy.int64).reshape(len(rows), len(rows))
+        known_values = numpy.concatenate([perp_rows, values[list(basis[k])]]) if basis[k] else perp_rows
+        v = _modular_product(inverse, known_values, numpy)
+        if determined[k]:
+            values[determined[k]] = _modular_product(ray_matrix[determined[k]], v, numpy)
+        if checked[k]:
+            residuals = (values[list(checked[k])] - _modular_product(ray_matrix[list(checked[k])], v, numpy)) % PRIME
+            for residual in residuals[residuals.any(axis=1)]:
+                _reduce_into(echelon, residual, numpy)
+    return tuple(col for col, _ in echelon)
+
+
+def _modular_product(a: Any, b: Any, numpy: Any) -> Any:
+    """``a @ b`` modulo the prime, entries below it (int64, exact for inner dimensions < 2048)."""
+    return (a @ b) % PRIME
+
+
+def _reduce_into(echelon: list[tuple[int, Any]], row: Any, numpy: Any) -> None:
+    row = row.copy()
+    for col, pivot in echelon:
+        if row[col]:
+            row = (row - row[col] * pivot) % PRIME
+    nonzero = numpy.flatnonzero(row)
+    if len(nonzero):
+        col = int(nonzero[-1])
+        row = row * pow(int(row[col]), -1, PRIME) % PRIME
+        for i, (other_col, other) in enumerate(echelon):
+            if other[col]:
+                echelon[i] = (other_col, (other - other[col] * row) % PRIME)
+        echelon.append((col, row))
+
+
+def extend(rays: Sequence[IntVector], plan: Plan, free_values: Sequence[Any]) -> Optional[tuple[list[Any], list[tuple[Any, ...]]]]:
+    """Exactly: the continuous function linear on every cone with the given values at the
+    free rays that are not solved for (``free_values[i]`` for ``plan.free[i]``; the entries at
+    ``plan.solved`` are ignored): its values at all rays and ``v_C`` for every cone (in the
+    fan's order).  None if the residual equations have no solution (a bad guess modulo the
+    prime, or values that are not those of such a function)."""
+    symbols = {index: s for s, index in enumerate(plan.solved)}
+    width = 1 + len(symbols)
+    zero = flint.fmpq(0)
+    values: list[Optional[list[Any]]] = [None] * len(rays)
+    for i, r in enumerate(plan.free):
+        entry = [zero] * width
+        if i in symbols:
+            entry[1 + symbols[i]] = flint.fmpq(1)
+        else:
+            entry[0] = to_fmpq(free_values[i])
+        values[r] = entry
+    residuals: list[list[Any]] = []
+    solutions: dict[int, Any] = {}
+    perp = [list(p) for p in plan.perp]
+    for k in plan.order:
+        chosen = plan.basis[k]
+        matrix = flint.fmpq_mat([*perp, *(list(rays[r]) for r in chosen)])
+        rhs = flint.fmpq_mat([*([zero] * width for _ in perp), *(values[r] for r in chosen)])  # type: ignore[misc]
+        try:
+            v = matrix.solve(rhs)
+        except ZeroDivisionError:  # singular over the rationals: the prime misled the plan
+            return None
+        solutions[k] = v
+        if plan.determined[k]:
+            entries = (flint.fmpz_mat([list(rays[r]) for r in plan.determined[k]]) * v).entries()
+            for i, r in enumerate(plan.determined[k]):
+                values[r] = entries[i * width : (i + 1) * width]
+        if plan.checked[k]:
+            checked = plan.checked[k]
+            difference = (flint.fmpq_mat([values[r] for r in checked]) - flint.fmpz_mat([list(rays[r]) for r in checked]) * v).entries()  # type: ignore[misc]
+            for i in range(len(checked)):
+                row = difference[i * width : (i + 1) * width]
+                if any(row):
+                    residuals.append(row)
+    unknowns = _solve_symbols(residuals, len(symbols))
+    if unknowns is None:
+        return None
+    point = flint.fmpq_mat([[flint.fmpq(1)], *([u] for u in unknowns)])
+    heights = [tuple((solutions[k] * point).entries()) if k in solutions else () for k in range(len(plan.basis))]
+    final = [sum((a * b for a, b in zip(entry, [flint.fmpq(1), *unknowns])), zero) for entry in values]  # type: ignore[union-attr]
+    return final, heights
+
+
+def _solve_symbols(residuals: list[list[Any]], count: int) -> Optional[list[Any]]:
+    """The values of the symbols that make every residual (constant, coefficients) vanish."""
+    if not count:
+        return [] if not residuals else None
+    chosen: list[list[Any]] = []
+    for row in residuals:
+        if len(chosen) == count:
+            break
+        candidate = [*chosen, row[1:]]
+        if flint.fmpq_mat(candidate).rank() == len(candidate):
+            chosen.append(row)
+    if len(chosen) < count:
+        return None
+    solution = flint.fmpq_mat([row[1:] for row in chosen]).solve(flint.fmpq_mat([[-row[0]] for row in chosen])).entries()
+    for row in residuals:
+        if row[0] + sum((a * b for a, b in zip(row[1:], solution)), flint.fmpq(0)) != 0:
+            return None
+    return list(solution)
