@@ -10,15 +10,25 @@ false and polytopality uses the exact LP only.  ``highspy`` rather than SciPy's
 about 0.1 s, where importing ``scipy.optimize`` takes seconds (``benchmarks/bench_polyhedra.py``
 runs whole processes, and the 5-second target for small fans includes start-up).
 
-The programs, in the scaled variables ``g_r = h_r / m_r`` (m_r: the largest entry of ray r;
-surface fans have rays with thousands of bits), every row divided by its largest coefficient
-(``walls``: the wall relations R_F as ``(ray, coefficient)`` rows; ``cone_rows``: the linear
-relations E among the rays of one cone):
+The programs are posed in the scaled variables ``g_r = h_r / m_r`` (m_r: the largest entry of
+ray r; surface fans have rays with thousands of bits, which as floats would overflow).
 
-* heights: maximise t subject to ``R_F . h + t <= 0``, ``E . h = 0``, ``-1 <= g, t <= 1``.
-  The optimum maximises the smallest (normalised) bend, so a positive optimum is an interior
-  point of the cone of admissible heights, far from its walls: robust to rounding.
-* Farkas: ``y >= 0``, ``sum y = 1``, ``sum y_F R_F + sum z_e E_e = 0``; a basic solution.
+* Heights (:func:`propose_heights_planned`), posed with the propagation plan of
+  :mod:`.pl_functions`: one equation per ray that a cone determines (``g_r`` as the
+  combination of the cone's basis rays that r is), one per pinned conflict, and for every
+  interior wall between C and C' the bend ``<v_C, q> - h_q >= t`` at a ray q of C' off the
+  wall, ``v_C`` written through C's basis; maximise t with ``-1 <= g, t <= 1``.  The
+  equations are independent (each defines a new ray, in the plan's order), so there are
+  about as many rows as rays plus walls, with d + 1 nonzeros each, instead of one row per
+  linear relation among the rays of every cone (~|C| - d per cone, mostly dependent: HiGHS's
+  presolve spent most of its time finding that out).  Every coefficient comes from one
+  floating-point d x d solve per cone (NumPy), no Python loop per entry.  HiGHS's interior
+  point method without crossover: the optimum maximises the smallest bend, and an interior
+  point is what rounding wants.  :func:`fit_to_plan` then fits the values at the plan's free
+  rays to the whole of g (see there why).
+* Farkas (:func:`propose_farkas`, when the bend is not positive): ``y >= 0``, ``sum y = 1``,
+  ``sum y_F R_F + sum z_e E_e = 0`` over the wall relations R_F and the cone relations E
+  (``(ray, coefficient)`` rows, every row divided by its largest coefficient); a basic solution.
 """
 
 from __future__ import annotations
@@ -26,11 +36,11 @@ from __future__ import annotations
 import os
 import sys
 from contextlib import contextmanager
-from typing import Iterator, Optional, Sequence
+from typing import Any, Iterator, Optional, Sequence
 
 Row = Sequence[tuple[int, int]]
 
-__all__ = ["available", "propose_heights", "propose_farkas", "row_scales"]
+__all__ = ["available", "propose_heights_planned", "fit_to_plan", "propose_farkas", "row_scales"]
 
 
 def available() -> bool:
@@ -86,45 +96,50 @@ def highspy_inf() -> float:
 
 def _solve(columns: int, lower: list[float], upper: list[float], cost: list[float], row_lower: list[float], row_upper: list[float],
            matrix: tuple[list[int], list[int], list[float]]) -> Optional[list[float]]:
+    import numpy
+
+    inf = highspy_inf()
+    starts, indices, values = matrix
+    x = _solve_arrays(columns, numpy.array([-inf if x is None else x for x in lower], dtype=float),
+                      numpy.array([inf if x is None else x for x in upper], dtype=float), numpy.array(cost, dtype=float),
+                      numpy.array(row_lower, dtype=float), numpy.array([inf if x is None else x for x in row_upper], dtype=float),
+                      (numpy.array([*starts, len(values)]), numpy.array(indices), numpy.array(values, dtype=float)))
+    return None if x is None else list(x)
+
+
+def _solve_arrays(columns: int, lower: Any, upper: Any, cost: Any, row_lower: Any, row_upper: Any, matrix: tuple[Any, Any, Any],
+                  interior: bool = False) -> Optional[Any]:
+    """Maximise ``cost . x`` over the bounds and ``row_lower <= A x <= row_upper`` (A row-wise:
+    starts with the end appended, column indices, values; NumPy arrays); with ``interior``
+    HiGHS's interior point method without crossover."""
     import highspy
     import numpy
 
-    inf = highspy.kHighsInf
     lp = highspy.HighsLp()
     lp.num_col_ = columns
     lp.num_row_ = len(row_lower)
-    lp.col_cost_ = numpy.array(cost, dtype=float)
-    lp.col_lower_ = numpy.array([-inf if x is None else x for x in lower], dtype=float)
-    lp.col_upper_ = numpy.array([inf if x is None else x for x in upper], dtype=float)
-    lp.row_lower_ = numpy.array(row_lower, dtype=float)
-    lp.row_upper_ = numpy.array([inf if x is None else x for x in row_upper], dtype=float)
+    lp.col_cost_ = cost
+    lp.col_lower_ = lower
+    lp.col_upper_ = upper
+    lp.row_lower_ = row_lower
+    lp.row_upper_ = row_upper
     starts, indices, values = matrix
     lp.a_matrix_.format_ = highspy.MatrixFormat.kRowwise
-    lp.a_matrix_.start_ = numpy.array([*starts, len(values)], dtype=numpy.int32)
-    lp.a_matrix_.index_ = numpy.array(indices, dtype=numpy.int32)
-    lp.a_matrix_.value_ = numpy.array(values, dtype=float)
+    lp.a_matrix_.start_ = numpy.asarray(starts, dtype=numpy.int32)
+    lp.a_matrix_.index_ = numpy.asarray(indices, dtype=numpy.int32)
+    lp.a_matrix_.value_ = numpy.asarray(values, dtype=float)
     lp.sense_ = highspy.ObjSense.kMaximize
     with _quiet():  # HiGHS prints a banner from C when it is created
         solver = highspy.Highs()
         solver.setOptionValue("output_flag", False)
+        if interior:
+            solver.setOptionValue("solver", "ipm")
+            solver.setOptionValue("run_crossover", "off")
         solver.passModel(lp)
         solver.run()
     if solver.getModelStatus() != highspy.HighsModelStatus.kOptimal:
         return None
-    return list(solver.getSolution().col_value)
-
-
-def propose_heights(num_rays: int, walls: Sequence[Row], cone_rows: Sequence[Row], ray_scales: Sequence[int]) -> tuple[Optional[float], Optional[list[float]]]:
-    """(t, g) of the heights LP, or (None, None) if HiGHS fails."""
-    ws, wi, wv = _rows(walls, ray_scales, extra=num_rays)
-    cs, ci, cv = _rows(cone_rows, ray_scales)
-    matrix = ([*ws, *(s + len(wv) for s in cs)], [*wi, *ci], [*wv, *cv])
-    rows = len(walls) + len(cone_rows)
-    x = _solve(num_rays + 1, [-1.0] * (num_rays + 1), [1.0] * (num_rays + 1), [0.0] * num_rays + [1.0],
-               [-highspy_inf()] * len(walls) + [0.0] * len(cone_rows), [0.0] * rows, matrix)
-    if x is None:
-        return None, None
-    return float(x[-1]), [float(v) for v in x[:-1]]
+    return numpy.array(solver.getSolution().col_value)
 
 
 def propose_farkas(num_rays: int, walls: Sequence[Row], cone_rows: Sequence[Row], ray_scales: Sequence[int]) -> Optional[tuple[list[float], list[float]]]:
@@ -154,3 +169,106 @@ def propose_farkas(num_rays: int, walls: Sequence[Row], cone_rows: Sequence[Row]
     if x is None:
         return None
     return [float(v) for v in x[: len(walls)]], [float(v) for v in x[len(walls):]]
+
+
+def propose_heights_planned(rays: Sequence[Sequence[int]], ray_scales: Sequence[int], plan: Any, walls: Sequence[tuple[int, int, int]]) -> tuple[Optional[float], Optional[Any]]:
+    """(t, g) of the heights LP posed with ``plan`` (a :class:`~.pl_functions.Plan`; ``walls``:
+    (cone, other cone, a ray of the other cone off the wall)), g as a NumPy array, or
+    (None, None) if HiGHS fails."""
+    import numpy
+
+    n = len(rays)
+    scaled = numpy.array([[x / m for x in r] for r, m in zip(rays, ray_scales)], dtype=float).reshape(n, -1)
+    perp = numpy.array([[x / max(abs(y) for y in p) for x in p] for p in plan.perp], dtype=float).reshape(len(plan.perp), scaled.shape[1])
+    targets: dict[int, list[int]] = {}
+    for k, r in plan.pins:
+        targets.setdefault(k, []).append(r)
+    wall_rows: dict[int, list[tuple[int, int]]] = {}
+    for w, (i, _j, q) in enumerate(walls):
+        wall_rows.setdefault(i, []).append((w, q))
+    equality_rows, equality_cols, equality_vals = [], [], []
+    wall_parts: list[tuple[Any, Any, Any]] = []
+    row = 0
+    for k in plan.order:
+        basis = list(plan.basis[k])
+        matrix = numpy.concatenate([perp, scaled[basis]]) if len(perp) else scaled[basis]
+        equations = [*plan.determined[k], *targets.get(k, ())]
+        bends = wall_rows.get(k, [])
+        wanted = [*equations, *(q for _, q in bends)]
+        if not wanted:
+            continue
+        alpha = numpy.linalg.solve(matrix.T, scaled[wanted].T).T[:, len(perp):]  # wanted x basis
+        for e, r in enumerate(equations):
+            equality_rows.append(numpy.full(len(basis) + 1, row))
+            equality_cols.append(numpy.array([r, *basis]))
+            equality_vals.append(numpy.concatenate([[1.0], -alpha[e]]))
+            row += 1
+        if bends:
+            coefficients = alpha[len(equations):]
+            largest = numpy.maximum(numpy.abs(coefficients).max(axis=1), 1.0)
+            wall_parts.append((numpy.array([w for w, _ in bends]), numpy.array(basis), coefficients / largest[:, None],
+                               numpy.array([q for _, q in bends]), -1.0 / largest))
+    equalities = row
+    empty = numpy.zeros(0, dtype=numpy.int64)
+    rows, cols, vals = [empty, *equality_rows], [empty, *equality_cols], [numpy.zeros(0), *equality_vals]
+    for w, basis, coefficients, q, minus in wall_parts:
+        rows += [numpy.repeat(equalities + w, len(basis)), equalities + w, equalities + w]
+        cols += [numpy.tile(basis, len(w)), q, numpy.full(len(w), n)]
+        vals += [coefficients.ravel(), minus, numpy.full(len(w), -1.0)]
+    all_rows, all_cols, all_vals = numpy.concatenate(rows), numpy.concatenate(cols), numpy.concatenate(vals)
+    keep = all_vals != 0
+    all_rows, all_cols, all_vals = all_rows[keep], all_cols[keep], all_vals[keep]
+    order = numpy.lexsort((all_cols, all_rows))
+    all_rows, all_cols, all_vals = all_rows[order], all_cols[order], all_vals[order]
+    count = equalities + len(walls)
+    starts = numpy.concatenate([[0], numpy.cumsum(numpy.bincount(all_rows, minlength=count))])
+    inf = highspy_inf()
+    x = _solve_arrays(n + 1, numpy.full(n + 1, -1.0), numpy.full(n + 1, 1.0), numpy.concatenate([numpy.zeros(n), [1.0]]),
+                      numpy.concatenate([numpy.zeros(equalities), numpy.zeros(len(walls))]),
+                      numpy.concatenate([numpy.zeros(equalities), numpy.full(len(walls), inf)]), (starts, all_cols, all_vals), interior=True)
+    if x is None:
+        return None, None
+    return float(x[-1]), x[:-1]
+
+
+def fit_to_plan(rays: Sequence[Sequence[int]], ray_scales: Sequence[int], plan: Any, g: Any) -> list[float]:
+    """Values at ``plan.free`` (in the scaled variables g) whose piecewise linear extension is
+    closest to ``g`` in the least-squares sense, the solved parameters eliminated (their
+    entries 0; :func:`.pl_functions.extend` solves for them exactly).
+
+    Why not simply ``g`` at the free rays: the extension from the free rays can amplify errors
+    enormously (by 10^8 on the generic six-punctured sphere: long chains of thin cones), so
+    HiGHS's 10^-9 becomes 10^-1 far away.  The least-squares fit over all rays, with the
+    extension map computed in floating point by the same propagation, keeps the exact
+    extension within about the LP's own accuracy of g."""
+    import numpy
+
+    n, m = len(rays), len(plan.free)
+    scaled = numpy.array([[x / s for x in r] for r, s in zip(rays, ray_scales)], dtype=float).reshape(n, -1)
+    perp = numpy.array([[x / max(abs(y) for y in p) for x in p] for p in plan.perp], dtype=float).reshape(len(plan.perp), scaled.shape[1])
+    values = numpy.zeros((n, m))
+    values[list(plan.free), numpy.arange(m)] = 1.0
+    pins = {}
+    for k, r in plan.pins:
+        pins.setdefault(k, []).append(r)
+    pinned = []
+    for k in plan.order:
+        basis = list(plan.basis[k])
+        matrix = numpy.concatenate([perp, scaled[basis]]) if len(perp) else scaled[basis]
+        known = numpy.concatenate([numpy.zeros((len(perp), m)), values[basis]])
+        v = numpy.linalg.solve(matrix, known)
+        if plan.determined[k]:
+            values[list(plan.determined[k])] = scaled[list(plan.determined[k])] @ v
+        for r in pins.get(k, ()):
+            pinned.append(values[r] - scaled[r] @ v)
+    solved = list(plan.solved)
+    rest = [i for i in range(m) if i not in set(solved)]
+    effective = values[:, rest]
+    if solved:
+        conflicts = numpy.array(pinned)
+        effective = effective - values[:, solved] @ numpy.linalg.solve(conflicts[:, solved], conflicts[:, rest])
+    fitted, *_ = numpy.linalg.lstsq(effective, numpy.asarray(g, dtype=float), rcond=None)
+    result = [0.0] * m
+    for i, x in zip(rest, fitted):
+        result[i] = float(x)
+    return result

@@ -48,8 +48,9 @@ PRIME = 67108859  # 2^26 - 5: products of d of them stay below 2^63 for d up to 
 class Plan:
     """The order of the cones (``order``), each with its basis rays (``basis[k]``, after the
     ``perp`` vectors), the rays it determines (``determined[k]``) and those known before,
-where the function must agree (``checked[k]``); the free rays (in order
-    of choice) and the indices (into ``free``) of those whose values are solved for."""
+    where the function must agree (``checked[k]``); the free rays (in order of choice), the
+    indices (into ``free``) of those whose values are solved for, and for each of them the
+    (cone, checked ray) whose agreement pins it (``pins``)."""
 
     order: tuple[int, ...]
     basis: tuple[tuple[int, ...], ...]
@@ -57,6 +58,7 @@ where the function must agree (``checked[k]``); the free rays (in order
     checked: tuple[tuple[int, ...], ...]
     free: tuple[int, ...]
     solved: tuple[int, ...]
+    pins: tuple[tuple[int, int], ...]
     perp: tuple[IntVector, ...]
 
 
@@ -95,6 +97,8 @@ def propagation_plan(rays: Sequence[IntVector], cone_rays: Sequence[frozenset[in
         return None
     d = len(rays[0]) if rays else len(perp[0])
     modular = [tuple(x % PRIME for x in r) for r in rays]
+    scaled = numpy.array([[x / max(abs(y) for y in r) for x in r] for r in rays], dtype=float)
+    perp_scaled = [numpy.array([x / max(abs(y) for y in p) for x in p], dtype=float) for p in perp]
     perp_modular = [tuple(x % PRIME for x in v) for v in perp]
     cones = [sorted(c) for c in cone_rays]
     ray_cones: list[list[int]] = [[] for _ in range(n)]
@@ -132,6 +136,7 @@ def propagation_plan(rays: Sequence[IntVector], cone_rays: Sequence[frozenset[in
                 learn(r, k)
         if len(echelons[k].rows) != d:
             return None
+        basis[k] = _well_conditioned([r for r in cones[k] if known[r]], basis[k], scaled, perp_scaled, modular, perp_modular, numpy)
         done[k] = True
         order.append(k)
         for r in cones[k]:
@@ -139,12 +144,40 @@ def propagation_plan(rays: Sequence[IntVector], cone_rays: Sequence[frozenset[in
                 determined[k].append(r)
                 learn(r, k)
     checked = [tuple(r for r in cones[k] if r not in basis[k] and r not in determined[k]) for k in range(count)]
-    solved = _conflicts(modular, perp_modular, order, basis, determined, checked, free, numpy)
-    return Plan(tuple(order), tuple(map(tuple, basis)), tuple(map(tuple, determined)), tuple(checked), tuple(free), solved, tuple(map(tuple, perp)))
+    solved, pins = _conflicts(modular, perp_modular, order, basis, determined, checked, free, numpy)
+    return Plan(tuple(order), tuple(map(tuple, basis)), tuple(map(tuple, determined)), tuple(checked), tuple(free), solved, pins, tuple(map(tuple, perp)))
+
+
+def _well_conditioned(candidates: list[int], fallback: list[int], scaled: Any, perp: list[Any], modular: list[IntVector],
+                      perp_modular: list[IntVector], numpy: Any) -> list[int]:
+    """A basis among the known rays of a cone chosen for conditioning (greedy largest
+    component orthogonal to the perp vectors and the rays chosen so far, the rays scaled to
+    largest entry 1): values at the other rays are then combinations with small coefficients,
+    so that errors in floating-point values grow slowly along the propagation.  Checked to be
+    a basis modulo the prime (else ``fallback``, the first independent rays)."""
+    if len(candidates) == len(fallback):
+        return fallback
+    residual = scaled[candidates].copy()
+    for p in perp:
+        q = p / numpy.linalg.norm(p)
+        residual -= numpy.outer(residual @ q, q)
+    chosen: list[int] = []
+    for _ in fallback:
+        norms = numpy.einsum("ij,ij->i", residual, residual)
+        best = int(numpy.argmax(norms))
+        if norms[best] <= 0:
+            return fallback
+        chosen.append(candidates[best])
+        q = residual[best] / numpy.sqrt(norms[best])
+        residual -= numpy.outer(residual @ q, q)
+    rows = [*perp_modular, *(modular[r] for r in chosen)]
+    if flint.nmod_mat(len(rows), len(rows), [x for row in rows for x in row], PRIME).rank() != len(rows):
+        return fallback
+    return chosen
 
 
 def _conflicts(modular: list[IntVector], perp: list[IntVector], order: list[int], basis: list[list[int]],
-               determined: list[list[int]], checked: list[tuple[int, ...]], free: list[int], numpy: Any) -> tuple[int, ...]:
+               determined: list[list[int]], checked: list[tuple[int, ...]], free: list[int], numpy: Any) -> tuple[tuple[int, ...], tuple[tuple[int, int], ...]]:
     """The second pass modulo the prime: the free parameters that the residual equations
     determine (pivots of their echelon form, latest parameters first)."""
     m = len(free)
@@ -154,6 +187,7 @@ def _conflicts(modular: list[IntVector], perp: list[IntVector], order: list[int]
     ray_matrix = numpy.array(modular, dtype=numpy.int64)
     perp_rows = numpy.zeros((len(perp), m), dtype=numpy.int64)
     echelon: list[tuple[int, Any]] = []  # (pivot column, row with 1 there)
+    pins: list[tuple[int, int]] = []
     for k in order:
         rows = [*perp, *(modular[r] for r in basis[k])]
         inverse = flint.nmod_mat(len(rows), len(rows), [x for row in rows for x in row], PRIME).inv().entries()
@@ -164,9 +198,10 @@ def _conflicts(modular: list[IntVector], perp: list[IntVector], order: list[int]
             values[determined[k]] = _modular_product(ray_matrix[determined[k]], v, numpy)
         if checked[k]:
             residuals = (values[list(checked[k])] - _modular_product(ray_matrix[list(checked[k])], v, numpy)) % PRIME
-            for residual in residuals[residuals.any(axis=1)]:
-                _reduce_into(echelon, residual, numpy)
-    return tuple(col for col, _ in echelon)
+            for i in numpy.flatnonzero(residuals.any(axis=1)):
+                if _reduce_into(echelon, residuals[i], numpy):
+                    pins.append((k, checked[k][i]))
+    return tuple(col for col, _ in echelon), tuple(pins)
 
 
 def _modular_product(a: Any, b: Any, numpy: Any) -> Any:
@@ -174,7 +209,9 @@ def _modular_product(a: Any, b: Any, numpy: Any) -> Any:
     return (a @ b) % PRIME
 
 
-def _reduce_into(echelon: list[tuple[int, Any]], row: Any, numpy: Any) -> None:
+def _reduce_into(echelon: list[tuple[int, Any]], row: Any, numpy: Any) -> bool:
+    """Add ``row`` to the reduced echelon form if it is independent (say whether it was),
+    its pivot the last nonzero column (the latest free parameter)."""
     row = row.copy()
     for col, pivot in echelon:
         if row[col]:
@@ -187,6 +224,8 @@ def _reduce_into(echelon: list[tuple[int, Any]], row: Any, numpy: Any) -> None:
             if other[col]:
                 echelon[i] = (other_col, (other - other[col] * row) % PRIME)
         echelon.append((col, row))
+        return True
+    return False
 
 
 def extend(rays: Sequence[IntVector], plan: Plan, free_values: Sequence[Any]) -> Optional[tuple[list[Any], list[tuple[Any, ...]]]]:

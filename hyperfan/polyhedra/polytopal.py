@@ -49,13 +49,11 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any, Optional
 
-import flint
-
 from ..errors import CertificateError, InputError, InternalError
 from ..numbers import dot, format_integer, format_rational, get_backend, parse_rational, primitive_integer_vector
 from ..numbers.linalg import canonical_basis, kernel, products, project_orthogonally, rank, solve
 from ..progress import ProgressCallback, no_progress
-from . import cdd_adapter, float_lp
+from . import cdd_adapter, float_lp, pl_functions
 from .cone import Cone
 from .fan import Fan
 from .verify import Report, verify
@@ -192,7 +190,7 @@ POLYTOPALITY_STEPS = 4  # for progress reports: the steps of POLYTOPALITY_PHASES
 POLYTOPALITY_PHASES = ("walls", "solve", "check", "answer")  # progress(k, 4): the first k are done
 METHODS = ("auto", "float", "exact")
 BEND = 1e-9  # the smallest normalised bend the proposer must reach before its heights are tried
-DENOMINATORS = (10**6, 10**12, None)  # rational reconstruction bounds, None: the floats themselves
+DENOMINATORS = (10**6, 10**12, None)  # rational reconstruction bounds of Farkas multipliers, None: the floats themselves
 EXACT_LP_ENTRIES = 4_000_000  # (walls or cone relations) x rays: beyond this the exact LP is refused
 
 
@@ -225,20 +223,32 @@ def _decide(fan: Fan, step: ProgressCallback, method: str) -> Polytopality:
         if verify(fan, support=None).is_valid:
             return Polytopality(fan, NON_CONVEX, report, hull)
         return Polytopality(fan, NOT_A_FAN, report, hull)
-    walls = walls_of(fan)
-    relations = cone_relations(fan)
-    step(1, POLYTOPALITY_STEPS)
+    known = getattr(fan, "gkz_heights", None)  # planar secondary fans: the GKZ vectors are heights
+    if known is not None and method == "auto":
+        step(1, POLYTOPALITY_STEPS)
+        heights = tuple(tuple(v) for v in known())
+        step(2, POLYTOPALITY_STEPS)
+        if _local_problem(fan, heights) is None:
+            step(3, POLYTOPALITY_STEPS)
+            return Polytopality(fan, POLYTOPAL, report, hull, heights, _polyhedron_data(fan, hull, heights), method="GKZ vectors, checked")
     if method != "exact":
         if not float_lp.available():
             if method == "float":
                 raise InputError("the method 'float' needs highspy: pip install 'hyperfan[lp]'")
         else:
-            _fits("the floating-point LP", PROPOSER_BYTES * sum(len(rel) + 1 for rel in [*(w.relation for w in walls), *(r for _, r in relations)]))
-            found = _proposed(fan, hull, report, walls, relations, step)
+            found, bend = _proposed_by_plan(fan, hull, report, step)
             if found is not None:
                 return found
+            if bend is not None and bend <= BEND:
+                walls, relations = walls_of(fan), cone_relations(fan)
+                _fits("the floating-point Farkas LP", PROPOSER_BYTES * sum(len(rel) + 1 for rel in [*(w.relation for w in walls), *(r for _, r in relations)]))
+                found = _proposed_farkas(fan, hull, report, walls, relations, step)
+                if found is not None:
+                    return found
             if method == "float":
                 raise InternalError("the floating-point proposal did not survive the exact check")
+    walls, relations = walls_of(fan), cone_relations(fan)
+    step(1, POLYTOPALITY_STEPS)
     return _exact(fan, hull, report, walls, relations, step)
 
 
@@ -264,100 +274,60 @@ def _fits(what: str, needed: float) -> None:
         raise WorkTooLargeError(f"{what} would need about {needed / 2**30:.1f} GiB of memory, {available / 2**30:.1f} GiB are available; not started")
 
 
-def _admissible(values: list[Any], walls: list[Wall], relations: list[tuple[int, tuple[tuple[int, int], ...]]]) -> bool:
-    """Exactly: h bends strictly the right way at every wall and is linear on every cone."""
-    return all(sum(c * values[r] for r, c in rel) == 0 for _, rel in relations) and all(
-        sum(c * values[r] for r, c in wall.relation) < 0 for wall in walls
-    )
-
-
 def _reconstructed(floats: list[float], bound: Optional[int]) -> list[Fraction]:
     """Exact rationals near ``floats``: the best with denominator at most ``bound``, or the
     floats' own (dyadic) values."""
     return [Fraction(x) if bound is None else Fraction(x).limit_denominator(bound) for x in floats]
 
 
-PROJECTION_RAYS = 1500  # the exact solve is dense (Dixon): beyond this many rays in cone relations it is not tried
-PRIME = 2**61 - 1  # for the rank profile of the cone relations (a wrong guess only fails the exact check)
+def _wall_triples(fan: Fan) -> list[tuple[int, int, int]]:
+    """The interior walls as (cone, cone across, a ray of the cone across off the wall)."""
+    return [(i, j, min(fan.cone_rays[j] - key)) for key, ((i, _), (j, _)) in
+            ((key, entries) for key, entries in fan.facet_map().items() if len(entries) == 2)]
 
 
-def _rank_profile(rows: list[tuple[tuple[int, int], ...]]) -> tuple[list[int], list[int]]:
-    """Independent rows and pivot columns of sparse integer rows, by elimination modulo
-    :data:`PRIME` (generically the rational rank profile; untrusted, the caller checks)."""
-    pivots: dict[int, dict[int, int]] = {}
-    chosen = []
-    for i, row in enumerate(rows):
-        current = {c: v % PRIME for c, v in row if v % PRIME}
-        while current:
-            lead = min(current)
-            pivot = pivots.get(lead)
-            if pivot is None:
-                inverse = pow(current[lead], -1, PRIME)
-                pivots[lead] = {c: v * inverse % PRIME for c, v in current.items()}
-                chosen.append(i)
-                break
-            factor = current[lead]
-            for c, v in pivot.items():
-                value = (current.get(c, 0) - factor * v) % PRIME
-                if value:
-                    current[c] = value
-                else:
-                    current.pop(c, None)
-    return chosen, sorted(pivots)
+SCALES = (2**30, 2**40, 2**52)  # common denominators of the free values tried, in the scaled variables
+VALUE_BYTES = 16  # memory of the exact extension per value and bit of the rays' size times the dimension, measured generously
 
 
-def _projected(values: list[Any], relations: list[tuple[int, tuple[tuple[int, int], ...]]]) -> list[Any]:
-    """Heights that satisfy every cone relation exactly, near ``values``: the values at the
-    rays that are not pivots of the relations are kept, those at the pivots solved for exactly
-    (one square system, FLINT's Dixon solver)."""
-    rows = [rel for _, rel in relations]
-    if not rows or len({r for row in rows for r, _ in row}) > PROJECTION_RAYS:
-        return values
-    independent, pivot_rays = _rank_profile(rows)
-    position = {r: k for k, r in enumerate(pivot_rays)}
-    square = [[0] * len(pivot_rays) for _ in independent]
-    rhs = []
-    for line, i in zip(square, independent):
-        total = flint.fmpq(0)
-        for r, c in rows[i]:
-            if r in position:
-                line[position[r]] = c
-            else:
-                total -= c * values[r]
-        rhs.append([total])
-    try:
-        solution = flint.fmpq_mat(square).solve(flint.fmpq_mat(rhs), algorithm="dixon")
-    except ZeroDivisionError:  # the rank profile modulo the prime was not the rational one
-        return values
-    projected = list(values)
-    for r, k in position.items():
-        projected[r] = solution[k, 0]
-    return projected
+def _proposed_by_plan(fan: Fan, hull: Cone, report: Report, step: ProgressCallback) -> tuple[Optional[Polytopality], Optional[float]]:
+    """Heights proposed by HiGHS on the propagation plan (:mod:`.pl_functions`), fitted to the
+    plan's free rays, extended exactly and checked; (result or None, the proposer's bend t)."""
+    perp = _complement_basis(fan, hull)
+    plan = pl_functions.propagation_plan(fan.rays, fan.cone_rays, perp)
+    if plan is None:
+        return None, None
+    walls = _wall_triples(fan)
+    step(1, POLYTOPALITY_STEPS)
+    d = fan.ambient_dim
+    _fits("the floating-point LP", PROPOSER_BYTES * ((len(fan.rays) - len(plan.free) + len(plan.solved)) * (d + 1) + len(walls) * (d + 2)))
+    scales = [max(abs(x) for x in ray) for ray in fan.rays]
+    bend, floats = float_lp.propose_heights_planned(fan.rays, scales, plan, walls)
+    if bend is None or floats is None or bend <= BEND:
+        step(2, POLYTOPALITY_STEPS)
+        return None, bend
+    fitted = float_lp.fit_to_plan(fan.rays, scales, plan, floats)
+    bits = max((abs(x).bit_length() for r in fan.rays for x in r), default=1)
+    _fits("the exact extension of the heights", VALUE_BYTES * (len(fan.rays) + len(fan) * d) * (1 + len(plan.solved)) * (bits * d + 64))
+    step(2, POLYTOPALITY_STEPS)
+    for scale in SCALES:
+        extended = pl_functions.extend(fan.rays, plan, [Fraction(round(f * scale), scale) * m for f, m in zip(fitted, (scales[r] for r in plan.free))])
+        if extended is None:
+            continue
+        heights = tuple(extended[1])
+        if _local_problem(fan, heights) is None:
+            step(3, POLYTOPALITY_STEPS)
+            return Polytopality(fan, POLYTOPAL, report, hull, heights, _polyhedron_data(fan, hull, heights),
+                                method="floating-point LP on the propagation plan, extended exactly and checked"), bend
+    return None, bend
 
 
-def _proposed(fan: Fan, hull: Cone, report: Report, walls: list[Wall], relations: list, step: ProgressCallback) -> Optional[Polytopality]:
-    """The proposer's heights or Farkas multipliers, made exact and checked; None if they do
-    not survive.  The proposer works in the variables ``g_r = h_r / m_r``, m_r the largest
-    entry of the ray (rays of surface fans can have entries of thousands of bits)."""
+def _proposed_farkas(fan: Fan, hull: Cone, report: Report, walls: list[Wall], relations: list, step: ProgressCallback) -> Optional[Polytopality]:
+    """The proposer's Farkas multipliers (the heights LP's bend was not positive), made exact
+    and checked; None if they do not survive."""
     rows = [w.relation for w in walls]
     cone_rows = [rel for _, rel in relations]
     scales = [max(abs(x) for x in ray) for ray in fan.rays]
-    bend, floats = float_lp.propose_heights(len(fan.rays), rows, cone_rows, scales)
-    step(2, POLYTOPALITY_STEPS)
-    if bend is None or floats is None:
-        return None
-    if bend > BEND:
-        for bound in DENOMINATORS:
-            values = [flint.fmpq(f.numerator * m, f.denominator) for f, m in zip(_reconstructed(floats, bound), scales)]
-            if not _admissible(values, walls, relations):
-                values = _projected(values, relations)
-            if not _admissible(values, walls, relations):
-                continue
-            heights = _heights(fan, hull, values)
-            if _local_problem(fan, heights) is None:
-                step(3, POLYTOPALITY_STEPS)
-                return Polytopality(fan, POLYTOPAL, report, hull, heights, _polyhedron_data(fan, hull, heights), method="floating-point LP, made exact and checked")
-        return None
     multipliers = float_lp.propose_farkas(len(fan.rays), rows, cone_rows, scales)
     if multipliers is None:
         return None
