@@ -108,10 +108,11 @@ def _solve(columns: int, lower: list[float], upper: list[float], cost: list[floa
 
 
 def _solve_arrays(columns: int, lower: Any, upper: Any, cost: Any, row_lower: Any, row_upper: Any, matrix: tuple[Any, Any, Any],
-                  interior: bool = False) -> Optional[Any]:
+                  interior: Optional[float] = None) -> Optional[Any]:
     """Maximise ``cost . x`` over the bounds and ``row_lower <= A x <= row_upper`` (A row-wise:
     starts with the end appended, column indices, values; NumPy arrays); with ``interior``
-    HiGHS's interior point method without crossover."""
+    HiGHS's interior point method without crossover, stopped at that relative optimality gap
+    (its last iterate is returned whatever the status: it is only a proposal)."""
     import highspy
     import numpy
 
@@ -132,12 +133,14 @@ def _solve_arrays(columns: int, lower: Any, upper: Any, cost: Any, row_lower: An
     with _quiet():  # HiGHS prints a banner from C when it is created
         solver = highspy.Highs()
         solver.setOptionValue("output_flag", False)
-        if interior:
+        if interior is not None:
             solver.setOptionValue("solver", "ipm")
             solver.setOptionValue("run_crossover", "off")
+            solver.setOptionValue("ipm_optimality_tolerance", interior)
         solver.passModel(lp)
         solver.run()
-    if solver.getModelStatus() != highspy.HighsModelStatus.kOptimal:
+    status = solver.getModelStatus()
+    if status != highspy.HighsModelStatus.kOptimal and not (interior and solver.getSolution().value_valid):
         return None
     return numpy.array(solver.getSolution().col_value)
 
@@ -223,12 +226,19 @@ def propose_heights_planned(rays: Sequence[Sequence[int]], ray_scales: Sequence[
     count = equalities + len(walls)
     starts = numpy.concatenate([[0], numpy.cumsum(numpy.bincount(all_rows, minlength=count))])
     inf = highspy_inf()
-    x = _solve_arrays(n + 1, numpy.full(n + 1, -1.0), numpy.full(n + 1, 1.0), numpy.concatenate([numpy.zeros(n), [1.0]]),
-                      numpy.concatenate([numpy.zeros(equalities), numpy.zeros(len(walls))]),
-                      numpy.concatenate([numpy.zeros(equalities), numpy.full(len(walls), inf)]), (starts, all_cols, all_vals), interior=True)
+    for gap in GAPS:
+        x = _solve_arrays(n + 1, numpy.full(n + 1, -1.0), numpy.full(n + 1, 1.0), numpy.concatenate([numpy.zeros(n), [1.0]]),
+                          numpy.zeros(equalities + len(walls)), numpy.concatenate([numpy.zeros(equalities), numpy.full(len(walls), inf)]),
+                          (starts, all_cols, all_vals), interior=gap)
+        if x is not None and x[-1] > CLEAR_BEND:
+            break
     if x is None:
         return None, None
     return float(x[-1]), x[:-1]
+
+
+GAPS = (1e-3, 1e-8)  # relative optimality gaps of the interior point method: a quick point first, the optimum if it is not clear
+CLEAR_BEND = 1e-6  # a smallest normalised bend that needs no second, tighter solve
 
 
 def fit_to_plan(rays: Sequence[Sequence[int]], ray_scales: Sequence[int], plan: Any, g: Any) -> list[float]:

@@ -228,12 +228,13 @@ def _reduce_into(echelon: list[tuple[int, Any]], row: Any, numpy: Any) -> bool:
     return False
 
 
-def extend(rays: Sequence[IntVector], plan: Plan, free_values: Sequence[Any]) -> Optional[tuple[list[Any], list[tuple[Any, ...]]]]:
-    """Exactly: the continuous function linear on every cone with the given values at the
-    free rays that are not solved for (``free_values[i]`` for ``plan.free[i]``; the entries at
-    ``plan.solved`` are ignored): its values at all rays and ``v_C`` for every cone (in the
-    fan's order).  None if the residual equations have no solution (a bad guess modulo the
-    prime, or values that are not those of such a function)."""
+def extend(rays: Sequence[IntVector], plan: Plan, free_values: Sequence[Any]) -> Optional[list[tuple[Any, ...]]]:
+    """Exactly: ``v_C`` for every cone (in the fan's order) of the function linear on every
+    cone with the given values at the free rays that are not solved for (``free_values[i]``
+    for ``plan.free[i]``; the entries at ``plan.solved`` are ignored); its value at a ray r of
+    C is ``<v_C, r>``.  Only the pinned agreements are computed (they give the solved
+    parameters); that the result is continuous is the caller's exact check.  None if the
+    pinned equations have no solution (a bad guess modulo the prime)."""
     symbols = {index: s for s, index in enumerate(plan.solved)}
     width = 1 + len(symbols)
     zero = flint.fmpq(0)
@@ -245,36 +246,34 @@ def extend(rays: Sequence[IntVector], plan: Plan, free_values: Sequence[Any]) ->
         else:
             entry[0] = to_fmpq(free_values[i])
         values[r] = entry
+    pins: dict[int, list[int]] = {}
+    for k, r in plan.pins:
+        pins.setdefault(k, []).append(r)
     residuals: list[list[Any]] = []
-    solutions: dict[int, Any] = {}
+    solutions: list[Any] = [None] * len(plan.basis)
     perp = [list(p) for p in plan.perp]
+    perp_rows = [[zero] * width for _ in perp]
     for k in plan.order:
         chosen = plan.basis[k]
-        matrix = flint.fmpq_mat([*perp, *(list(rays[r]) for r in chosen)])
-        rhs = flint.fmpq_mat([*([zero] * width for _ in perp), *(values[r] for r in chosen)])  # type: ignore[misc]
         try:
-            v = matrix.solve(rhs)
+            inverse = flint.fmpq_mat([*perp, *(list(rays[r]) for r in chosen)]).inv()
         except ZeroDivisionError:  # singular over the rationals: the prime misled the plan
             return None
+        v = inverse * flint.fmpq_mat([*perp_rows, *(values[r] for r in chosen)])  # type: ignore[misc]
         solutions[k] = v
         if plan.determined[k]:
             entries = (flint.fmpz_mat([list(rays[r]) for r in plan.determined[k]]) * v).entries()
             for i, r in enumerate(plan.determined[k]):
                 values[r] = entries[i * width : (i + 1) * width]
-        if plan.checked[k]:
-            checked = plan.checked[k]
-            difference = (flint.fmpq_mat([values[r] for r in checked]) - flint.fmpz_mat([list(rays[r]) for r in checked]) * v).entries()  # type: ignore[misc]
-            for i in range(len(checked)):
-                row = difference[i * width : (i + 1) * width]
-                if any(row):
-                    residuals.append(row)
+        for r in pins.get(k, ()):
+            residuals.append((flint.fmpq_mat([values[r]]) - flint.fmpz_mat([list(rays[r])]) * v).entries())  # type: ignore[list-item]
     unknowns = _solve_symbols(residuals, len(symbols))
     if unknowns is None:
         return None
+    if not unknowns:
+        return [tuple(v.entries()) for v in solutions]
     point = flint.fmpq_mat([[flint.fmpq(1)], *([u] for u in unknowns)])
-    heights = [tuple((solutions[k] * point).entries()) if k in solutions else () for k in range(len(plan.basis))]
-    final = [sum((a * b for a, b in zip(entry, [flint.fmpq(1), *unknowns])), zero) for entry in values]  # type: ignore[union-attr]
-    return final, heights
+    return [tuple((v * point).entries()) for v in solutions]
 
 
 def _solve_symbols(residuals: list[list[Any]], count: int) -> Optional[list[Any]]:
@@ -285,7 +284,7 @@ def _solve_symbols(residuals: list[list[Any]], count: int) -> Optional[list[Any]
     for row in residuals:
         if len(chosen) == count:
             break
-        candidate = [*chosen, row[1:]]
+        candidate = [*(c[1:] for c in chosen), row[1:]]
         if flint.fmpq_mat(candidate).rank() == len(candidate):
             chosen.append(row)
     if len(chosen) < count:

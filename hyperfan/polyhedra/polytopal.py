@@ -49,9 +49,11 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any, Optional
 
+import flint
+
 from ..errors import CertificateError, InputError, InternalError
 from ..numbers import dot, format_integer, format_rational, get_backend, parse_rational, primitive_integer_vector
-from ..numbers.linalg import canonical_basis, kernel, products, project_orthogonally, rank, solve
+from ..numbers.linalg import canonical_basis, kernel, products, project_orthogonally, rank, solve, to_fmpq
 from ..progress import ProgressCallback, no_progress
 from . import cdd_adapter, float_lp, pl_functions
 from .cone import Cone
@@ -314,7 +316,7 @@ def _proposed_by_plan(fan: Fan, hull: Cone, report: Report, step: ProgressCallba
         extended = pl_functions.extend(fan.rays, plan, [Fraction(round(f * scale), scale) * m for f, m in zip(fitted, (scales[r] for r in plan.free))])
         if extended is None:
             continue
-        heights = tuple(extended[1])
+        heights = tuple(extended)
         if _local_problem(fan, heights) is None:
             step(3, POLYTOPALITY_STEPS)
             return Polytopality(fan, POLYTOPAL, report, hull, heights, _polyhedron_data(fan, hull, heights),
@@ -432,15 +434,18 @@ def _local_problem(fan: Fan, heights: tuple[tuple[Any, ...], ...]) -> Optional[s
     some v_C.  (Only if: the normal fan of P is the fan, so phi is its support function.)
     Cost: per interior wall, scalar products with its rays and one ray off it: linear.
     """
+    columns = [flint.fmpq_mat(len(v), 1, [to_fmpq(x) for x in v]) for v in heights]
+    lineality = [list(v) for v in fan.lineality]
     for key, entries in fan.facet_map().items():
         if len(entries) != 2:
             continue
         (i, _), (j, _) = entries
-        difference = [a - b for a, b in zip(heights[i], heights[j])]
-        if any(dot(difference, fan.rays[r]) != 0 for r in key) or any(dot(difference, v) != 0 for v in fan.lineality):
-            return f"the function is not continuous across the wall {sorted(key)} of cones {i} and {j}"
         q = min(fan.cone_rays[j] - key)
-        if not dot(difference, fan.rays[q]) > 0:
+        # one product: <v_C - v_C', .> at the wall's rays, the lineality generators and q
+        values = (flint.fmpz_mat([*(list(fan.rays[r]) for r in key), *lineality, list(fan.rays[q])]) * (columns[i] - columns[j])).entries()
+        if any(values[:-1]):
+            return f"the function is not continuous across the wall {sorted(key)} of cones {i} and {j}"
+        if not values[-1] > 0:
             return f"the function is not strictly concave across the wall {sorted(key)} of cones {i} and {j}"
     return None
 
