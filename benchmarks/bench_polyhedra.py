@@ -3,7 +3,8 @@
 Run from the repository root::
 
     python3 benchmarks/bench_polyhedra.py [--repeats 3] [--polymake-timeout 120] [--quick]
-        [--exact-timeout 600] [--big DIR] [--only NAME,...]
+        [--exact-timeout 600] [--big DIR] [--only NAME,...] [--baseline TREE --baseline-timeout 300]
+        [--memory-limit 4]
 
 What it measures: whole processes (start-up included), the median of ``--repeats`` runs, on
 the same files: surface fans of the fan issue (``hyperfan fan`` on the examples: 47, 286
@@ -11,21 +12,29 @@ and 1494 maximal cones, support the orthant), random surfaces with random length
 polytopality issue's: a five-punctured sphere, a four-punctured torus, a thrice-punctured
 torus with 20-digit lengths) and planar secondary fans from gfan (``gfan _secondaryfan``: grid
 3x3 and the 9-gon, 387 and 429 cones, complete with a 3-dimensional lineality space); with
-``--big DIR``, also the fan files ``DIR/sphere6_generic.json``, ``DIR/sphere7.json`` and
-``DIR/sphere8.jsonl`` where they exist (``hyperfan fan`` on ``bench_scale.py``'s surfaces;
-``sphere8`` takes minutes and ~4 GiB, so it is made once, outside).  hyperfan: ``hyperfan
+``--big DIR``, also the fan files ``DIR/generic6.json`` (the polytopality issue's generic
+six-punctured sphere, 8,382 cones), ``DIR/sphere7.json`` (24,274 cones) and ``DIR/sphere8.json``
+(148,700 cones) where they exist (``hyperfan surface`` + ``hyperfan fan``; ``sphere8`` takes
+minutes and ~5 GiB, so they are made once, outside).  hyperfan: ``hyperfan
 verify FAN``, ``hyperfan polytopal FAN --certificate C`` (the floating-point proposer, made
 exact and checked), ``hyperfan polytopal FAN --check C``, and the previous method, the exact
 LP alone (``polytopality(fan, method="exact")``, size guard lifted), with ``--exact-timeout``,
-as a ratio in the same run.  polymake 4.6: ``check_fan(RAYS, MAXIMAL_CONES)`` and ``PSEUDO_REGULAR`` (orthant fans)
+as a ratio in the same run; with ``--baseline TREE`` (a source tree of an earlier commit, e.g.
+``git archive <commit> | tar -x -C TREE``), also that tree's ``hyperfan polytopal FAN`` with
+``--baseline-timeout``, as a ratio.  Every process runs under an address-space limit of
+``--memory-limit`` GiB (the previous code grew to 23 GiB on the generic six-punctured sphere);
+one that hits it is recorded as failed, with its error.  polymake 4.6: ``check_fan(RAYS, MAXIMAL_CONES)`` and ``PSEUDO_REGULAR`` (orthant fans)
 or ``REGULAR`` (complete fans) on our polymake file, each in its own ``polymake --script``
 process.  A polymake run that exceeds ``--polymake-timeout`` is recorded as a lower bound, one
 that fails (polymake's ``std::bad_alloc`` on the 1494-cone fan) with its error; neither is
 repeated.  Results go to ``benchmarks/results/polyhedra.json``.
 
 Expected growth: verify is about linear in the number of cones (facet matching plus one
-point test, see ``hyperfan/polyhedra/verify.py``); polytopal is one exact LP whose size is
-the number of interior walls times the dimension of the space of piecewise linear functions.
+point test, see ``hyperfan/polyhedra/verify.py``); polytopal is about linear too apart from
+the interior point method (the propagation plan and the exact extension: one small solve per
+cone; the check: one product per wall), HiGHS on a sparse LP with about as many rows as rays
+plus walls; the previous exact LP grows with the number of interior walls times the
+dimension of the space of piecewise linear functions.
 """
 
 from __future__ import annotations
@@ -44,7 +53,6 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from hyperfan.io import read_fan, write_fan  # noqa: E402
 
 # the previous method: the exact LP alone (with its size guard lifted), in its own process
 EXACT = (
@@ -53,15 +61,33 @@ EXACT = (
     "print(polytopal.polytopality(read_fan({{path!r}}), method='exact').reason)"
 ).format(root=str(ROOT))
 
+# the counts of a fan file, and its polymake file for polymake
+DESCRIBE = (
+    "import sys, json; sys.path.insert(0, {root!r}); from hyperfan.io import read_fan, write_fan; "
+    "fan = read_fan({{path!r}}); write_fan(fan, {{poly!r}}, 'polymake'); "
+    "print(json.dumps(dict(maximal_cones=len(fan), rays=len(fan.rays), ambient_dim=fan.ambient_dim, lineality_dim=fan.lineality_dim, "
+    "non_simplicial=sum(len(c) > fan.ambient_dim - fan.lineality_dim for c in fan.cone_rays))))"
+).format(root=str(ROOT))
+
 PEERS = ROOT / "tests" / "data" / "planar"
 
 
-def timed(command: list[str], timeout: float) -> tuple[float, int | None, str, str, float]:
+MEMORY_LIMIT = [4 * 2**30]  # bytes of address space per process (--memory-limit)
+
+
+def _limit_memory() -> None:
+    import resource
+
+    resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT[0], MEMORY_LIMIT[0]))
+
+
+def timed(command: list[str], timeout: float, env: dict | None = None) -> tuple[float, int | None, str, str, float]:
     """Wall seconds, exit status (None on timeout), output, errors and peak memory (MiB, from
     ``wait4``, as ``/usr/bin/time -v`` reports it) of one process."""
     started = time.perf_counter()
     with tempfile.TemporaryFile("w+") as out, tempfile.TemporaryFile("w+") as err:
-        process = subprocess.Popen(command, stdout=out, stderr=err, text=True, cwd=ROOT)
+        process = subprocess.Popen(command, stdout=out, stderr=err, text=True, cwd=ROOT, preexec_fn=_limit_memory,
+                                   env=None if env is None else {**os.environ, **env})
         while True:
             pid, status, usage = os.wait4(process.pid, os.WNOHANG)
             if pid:
@@ -77,16 +103,16 @@ def timed(command: list[str], timeout: float) -> tuple[float, int | None, str, s
         return seconds, os.waitstatus_to_exitcode(status), out.read(), err.read(), usage.ru_maxrss / 1024
 
 
-def median_of(command: list[str], repeats: int, timeout: float, failing: int = 2) -> dict:
+def median_of(command: list[str], repeats: int, timeout: float, failing: int = 2, env: dict | None = None) -> dict:
     """Median wall time of ``repeats`` runs; a timeout or a failure (exit status ``failing``
     or more, e.g. polymake's std::bad_alloc) is recorded once and not repeated."""
     times, status, out, memory = [], None, "", 0.0
     for _ in range(repeats):
-        seconds, status, out, err, peak = timed(command, timeout)
+        seconds, status, out, err, peak = timed(command, timeout, env)
         memory = max(memory, peak)
         if status is None:
             return {"seconds": None, "at_least": timeout, "runs": 1}
-        if status >= failing or (command[0] == "polymake" and status != 0):
+        if status < 0 or status >= failing or (command[0] == "polymake" and status != 0):
             lines = [line for line in err.strip().splitlines() if "ERROR" in line or "WARNING" in line] or err.strip().splitlines()[-1:]
             return {"seconds": None, "failed_after": round(seconds, 3), "exit": status, "error": lines[-2:], "runs": 1}
         times.append(seconds)
@@ -98,7 +124,7 @@ RANDOM = {  # name: (genus, punctures, seed, largest numerator and denominator o
     "torus4_random": (1, 4, 3, 9, 4),
     "torus3_20digits": (1, 3, 1, 10**20, 10**20),
 }
-BIG = ["sphere6_generic.json", "sphere7.json", "sphere8.jsonl"]
+BIG = ["generic6.json", "sphere7.json", "sphere8.json"]
 
 
 def make_fans(work: Path, quick: bool, big: Path | None) -> dict[str, tuple[Path, str]]:
@@ -144,10 +170,14 @@ def main() -> None:
     parser.add_argument("--polymake-timeout", type=float, default=120.0)
     parser.add_argument("--quick", action="store_true", help="small fans only")
     parser.add_argument("--exact-timeout", type=float, default=600.0, help="time limit of the previous method (the exact LP)")
-    parser.add_argument("--big", type=Path, help="a directory with sphere6_generic.json, sphere7.json, sphere8.jsonl (see above)")
+    parser.add_argument("--big", type=Path, help="a directory with generic6.json, sphere7.json, sphere8.json (see above)")
+    parser.add_argument("--baseline", type=Path, help="a source tree of the previous code, run as a ratio (see above)")
+    parser.add_argument("--baseline-timeout", type=float, default=300.0)
+    parser.add_argument("--memory-limit", type=float, default=4.0, help="GiB of address space per process")
     parser.add_argument("--only", help="comma-separated fan names")
     parser.add_argument("--output", default=str(ROOT / "benchmarks" / "results" / "polyhedra.json"))
     args = parser.parse_args()
+    MEMORY_LIMIT[0] = int(args.memory_limit * 2**30)
     only = set(args.only.split(",")) if args.only else None
     results = []
     with tempfile.TemporaryDirectory(prefix="bench_polyhedra_") as tmp:
@@ -155,22 +185,29 @@ def main() -> None:
         for name, (path, support) in make_fans(work, args.quick, args.big).items():
             if only and name not in only:
                 continue
-            fan = read_fan(path)
             poly = work / f"{name}.poly"
-            write_fan(fan, poly, "polymake")
-            row = {"fan": name, "maximal_cones": len(fan), "rays": len(fan.rays), "ambient_dim": fan.ambient_dim,
-                   "lineality_dim": fan.lineality_dim, "support": support}
+            # in a child process: the benchmark itself stays small next to the big fans it runs
+            described = subprocess.run([sys.executable, "-c", DESCRIBE.format(path=str(path), poly=str(poly))], capture_output=True, text=True, check=True, cwd=ROOT)
+            row = {"fan": name, **json.loads(described.stdout), "support": support}
             hyperfan = [sys.executable, "-m", "hyperfan"]
             row["hyperfan_verify"] = median_of([*hyperfan, "verify", str(path), "--support", support], args.repeats, 3600)
             certificate = work / f"{name}.certificate.json"
             row["hyperfan_polytopal"] = median_of([*hyperfan, "polytopal", str(path), "--certificate", str(certificate)], args.repeats, 3600)
             row["hyperfan_polytopal_check"] = median_of([*hyperfan, "polytopal", str(path), "--check", str(certificate)], args.repeats, 3600)
-            row["previous_exact_lp"] = median_of([sys.executable, "-c", EXACT.format(path=str(path))], 1, args.exact_timeout)
-            previous, new = row["previous_exact_lp"], row["hyperfan_polytopal"]["seconds"]
-            if previous["seconds"] is not None and new:
-                row["ratio_previous_over_new"] = f"{previous['seconds'] / new:.1f}"
-            elif "at_least" in previous and new:
-                row["ratio_previous_over_new"] = f">={previous['at_least'] / new:.1f} (did not finish in {previous['at_least']:.0f} s)"
+            row["previous_exact_lp"] = median_of([sys.executable, "-c", EXACT.format(path=str(path))], 1, args.exact_timeout, failing=1)
+            new = row["hyperfan_polytopal"]["seconds"]
+            if args.baseline:
+                row["baseline_polytopal"] = median_of([*hyperfan, "polytopal", str(path)], 1, args.baseline_timeout, env={"PYTHONPATH": str(args.baseline)})
+            for previous_key, ratio_key in (("previous_exact_lp", "ratio_previous_over_new"), ("baseline_polytopal", "ratio_baseline_over_new")):
+                previous = row.get(previous_key)
+                if previous is None or not new:
+                    continue
+                if previous["seconds"] is not None:
+                    row[ratio_key] = f"{previous['seconds'] / new:.1f}"
+                elif "at_least" in previous:
+                    row[ratio_key] = f">={previous['at_least'] / new:.1f} (did not finish in {previous['at_least']:.0f} s)"
+                else:
+                    row[ratio_key] = f"previous failed after {previous['failed_after']:.0f} s: {' '.join(previous['error'])[-120:]}"
             regular = "PSEUDO_REGULAR" if support == "orthant" else "REGULAR"
             for what in ("check_fan", regular):
                 command = ["polymake", "--script", str(polymake_script(work, poly, what))]
@@ -185,10 +222,16 @@ def main() -> None:
                     row[f"ratio_{theirs}_over_{ours}"] = "polymake failed"
             print(json.dumps(row), flush=True)
             results.append(row)
-    output = Path(args.output)
+            write_results(Path(args.output), args, results)
+
+
+def write_results(output: Path, args: argparse.Namespace, results: list) -> None:
+    """The results so far (rewritten after every fan, so that an interrupted run keeps them)."""
     output.parent.mkdir(parents=True, exist_ok=True)
     output.write_text(json.dumps({"machine": platform.platform(), "python": platform.python_version(), "repeats": args.repeats,
-                                  "polymake_timeout": args.polymake_timeout, "results": results}, indent=1) + "\n")
+                                  "polymake_timeout": args.polymake_timeout, "exact_timeout": args.exact_timeout,
+                                  "baseline": str(args.baseline) if args.baseline else None, "baseline_timeout": args.baseline_timeout,
+                                  "memory_limit_gib": args.memory_limit, "results": results}, indent=1) + "\n")
 
 
 if __name__ == "__main__":

@@ -178,6 +178,12 @@ class PlanarFan(Fan):
             raise InternalError("the lower hull gave a triangulation that is not a maximal cone's of the fan")
         return index
 
+    def gkz_heights(self) -> list[tuple[Any, ...]]:
+        """Heights for polytopality (:func:`~hyperfan.polyhedra.polytopal.polytopality` tries
+        them before any LP): the GKZ vector of each maximal cone's triangulation, the vertex of
+        the secondary polytope whose normal cone it is (``docs/mathematics.md``, section 8)."""
+        return [c.triangulation.gkz_vector() for c in self.fan_cones]
+
     @cached_property
     def _index_of_triangulation(self) -> dict[tuple, int]:
         return {c.triangulation.triangles: k for k, c in enumerate(self.fan_cones)}
