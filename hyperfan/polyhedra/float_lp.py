@@ -1,8 +1,10 @@
 """The untrusted proposer: a floating-point LP (HiGHS, through ``highspy``) that suggests
 heights or Farkas multipliers for :mod:`.polytopal`.  Nothing it returns is believed: the
-caller turns the floats into exact rationals (rational reconstruction, an exact solve for the
-cone relations) and checks them exactly (the local criterion of :mod:`.polytopal`).  This is
-the only module of ``hyperfan.polyhedra`` with floats in it.
+caller turns the floats into exact rationals (a least-squares fit to the free rays of the
+propagation plan of :mod:`.pl_functions` and its exact extension, or rational reconstruction
+of Farkas multipliers) and checks them exactly (the local criterion of :mod:`.polytopal`).
+This is the only module of ``hyperfan.polyhedra`` with floats in it (the plan's choice of
+well-conditioned bases among exactly checked candidates is made here too).
 
 ``highspy`` (``pip install 'hyperfan[lp]'``) is optional: without it :func:`available` is
 false and polytopality uses the exact LP only.  ``highspy`` rather than SciPy's
@@ -40,7 +42,39 @@ from typing import Any, Iterator, Optional, Sequence
 
 Row = Sequence[tuple[int, int]]
 
-__all__ = ["available", "propose_heights_planned", "fit_to_plan", "propose_farkas", "row_scales"]
+__all__ = ["available", "propose_heights_planned", "fit_to_plan", "propose_farkas", "row_scales", "scaled_rows", "best_conditioned"]
+
+
+def scaled_rows(vectors: Sequence[Sequence[int]], width: Optional[int] = None) -> Any:
+    """The integer vectors as floats, each divided by its largest entry (Python's correctly
+    rounded integer division: entries of thousands of bits give sensible floats); a NumPy
+    array with ``width`` columns (needed when there are no vectors)."""
+    import numpy
+
+    rows = [[x / m for x in v] for v, m in ((v, max(abs(y) for y in v)) for v in vectors)]
+    return numpy.array(rows, dtype=float).reshape(len(rows), width if width is not None else len(vectors[0]))
+
+
+def best_conditioned(candidates: Any, perp: Any, count: int) -> Optional[list[int]]:
+    """``count`` indices into the rows of ``candidates`` (scaled rays) chosen greedily for
+    conditioning: each time the row with the largest component orthogonal to ``perp`` and
+    the rows chosen so far; None if they run out (the caller checks the choice exactly)."""
+    import numpy
+
+    residual = candidates.copy()
+    for p in perp:
+        q = p / numpy.linalg.norm(p)
+        residual -= numpy.outer(residual @ q, q)
+    chosen: list[int] = []
+    for _ in range(count):
+        norms = numpy.einsum("ij,ij->i", residual, residual)
+        best = int(numpy.argmax(norms))
+        if norms[best] <= 0:
+            return None
+        chosen.append(best)
+        q = residual[best] / numpy.sqrt(norms[best])
+        residual -= numpy.outer(residual @ q, q)
+    return chosen
 
 
 def available() -> bool:
@@ -181,8 +215,8 @@ def propose_heights_planned(rays: Sequence[Sequence[int]], ray_scales: Sequence[
     import numpy
 
     n = len(rays)
-    scaled = numpy.array([[x / m for x in r] for r, m in zip(rays, ray_scales)], dtype=float).reshape(n, -1)
-    perp = numpy.array([[x / max(abs(y) for y in p) for x in p] for p in plan.perp], dtype=float).reshape(len(plan.perp), scaled.shape[1])
+    scaled = scaled_rows(rays)
+    perp = scaled_rows(plan.perp, scaled.shape[1])
     targets: dict[int, list[int]] = {}
     for k, r in plan.pins:
         targets.setdefault(k, []).append(r)
@@ -254,8 +288,8 @@ def fit_to_plan(rays: Sequence[Sequence[int]], ray_scales: Sequence[int], plan: 
     import numpy
 
     n, m = len(rays), len(plan.free)
-    scaled = numpy.array([[x / s for x in r] for r, s in zip(rays, ray_scales)], dtype=float).reshape(n, -1)
-    perp = numpy.array([[x / max(abs(y) for y in p) for x in p] for p in plan.perp], dtype=float).reshape(len(plan.perp), scaled.shape[1])
+    scaled = scaled_rows(rays)
+    perp = scaled_rows(plan.perp, scaled.shape[1])
     values = numpy.zeros((n, m))
     values[list(plan.free), numpy.arange(m)] = 1.0
     pins = {}

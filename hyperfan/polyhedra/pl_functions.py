@@ -36,6 +36,7 @@ from typing import Any, Optional, Sequence
 import flint
 
 from ..numbers.linalg import to_fmpq
+from . import float_lp
 
 IntVector = tuple[int, ...]
 
@@ -97,8 +98,7 @@ def propagation_plan(rays: Sequence[IntVector], cone_rays: Sequence[frozenset[in
         return None
     d = len(rays[0]) if rays else len(perp[0])
     modular = [tuple(x % PRIME for x in r) for r in rays]
-    scaled = numpy.array([[x / max(abs(y) for y in r) for x in r] for r in rays], dtype=float)
-    perp_scaled = [numpy.array([x / max(abs(y) for y in p) for x in p], dtype=float) for p in perp]
+    scaled, perp_scaled = float_lp.scaled_rows(rays), float_lp.scaled_rows(perp, d)
     perp_modular = [tuple(x % PRIME for x in v) for v in perp]
     cones = [sorted(c) for c in cone_rays]
     ray_cones: list[list[int]] = [[] for _ in range(n)]
@@ -136,7 +136,7 @@ def propagation_plan(rays: Sequence[IntVector], cone_rays: Sequence[frozenset[in
                 learn(r, k)
         if len(echelons[k].rows) != d:
             return None
-        basis[k] = _well_conditioned([r for r in cones[k] if known[r]], basis[k], scaled, perp_scaled, modular, perp_modular, numpy)
+        basis[k] = _well_conditioned([r for r in cones[k] if known[r]], basis[k], scaled, perp_scaled, modular, perp_modular)
         done[k] = True
         order.append(k)
         for r in cones[k]:
@@ -148,28 +148,19 @@ def propagation_plan(rays: Sequence[IntVector], cone_rays: Sequence[frozenset[in
     return Plan(tuple(order), tuple(map(tuple, basis)), tuple(map(tuple, determined)), tuple(checked), tuple(free), solved, pins, tuple(map(tuple, perp)))
 
 
-def _well_conditioned(candidates: list[int], fallback: list[int], scaled: Any, perp: list[Any], modular: list[IntVector],
-                      perp_modular: list[IntVector], numpy: Any) -> list[int]:
-    """A basis among the known rays of a cone chosen for conditioning (greedy largest
-    component orthogonal to the perp vectors and the rays chosen so far, the rays scaled to
-    largest entry 1): values at the other rays are then combinations with small coefficients,
-    so that errors in floating-point values grow slowly along the propagation.  Checked to be
-    a basis modulo the prime (else ``fallback``, the first independent rays)."""
+def _well_conditioned(candidates: list[int], fallback: list[int], scaled: Any, perp: Any, modular: list[IntVector],
+                      perp_modular: list[IntVector]) -> list[int]:
+    """A basis among the known rays of a cone chosen for conditioning (by the floating-point
+    helper :func:`.float_lp.best_conditioned`): values at the other rays are then
+    combinations with small coefficients, so that errors in floating-point values grow slowly
+    along the propagation.  Checked to be a basis modulo the prime (so over the rationals),
+    else ``fallback``, the first independent rays."""
     if len(candidates) == len(fallback):
         return fallback
-    residual = scaled[candidates].copy()
-    for p in perp:
-        q = p / numpy.linalg.norm(p)
-        residual -= numpy.outer(residual @ q, q)
-    chosen: list[int] = []
-    for _ in fallback:
-        norms = numpy.einsum("ij,ij->i", residual, residual)
-        best = int(numpy.argmax(norms))
-        if norms[best] <= 0:
-            return fallback
-        chosen.append(candidates[best])
-        q = residual[best] / numpy.sqrt(norms[best])
-        residual -= numpy.outer(residual @ q, q)
+    picked = float_lp.best_conditioned(scaled[candidates], perp, len(fallback))
+    if picked is None:
+        return fallback
+    chosen = [candidates[i] for i in picked]
     rows = [*perp_modular, *(modular[r] for r in chosen)]
     if flint.nmod_mat(len(rows), len(rows), [x for row in rows for x in row], PRIME).rank() != len(rows):
         return fallback
