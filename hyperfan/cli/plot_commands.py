@@ -39,9 +39,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     plot.add_argument("--title", help="title of the picture (default: numbers of cones, f-vector, lengths)")
     plot.add_argument("--dpi", type=int, default=None, help="resolution of a .png (default: 200; 130 for the gallery)")
     plot.add_argument("--section", nargs="?", const="barycentre", metavar="w4=1/5,...",
-                      help="five or more punctures: draw the exact section of the fan by fixing all but four coordinates, "
-                      "like a fan of four punctures (3D view or projections); without a value, w4, w5, ... at the "
-                      "barycentre 1/n")
+                      help="five or more punctures (or points of a planar fan): draw the exact section of the fan by "
+                      "fixing all but four coordinates (heights), like a fan of four punctures (3D view or projections); "
+                      "without a value, w4, w5, ... at the barycentre 1/n")
     plot.add_argument("--planar", choices=("gallery", "polytope"),
                       help="planar fans: 'gallery' draws every regular triangulation, 'polytope' the secondary "
                       "polytope (dimension at most 3: 6 points or fewer)")
@@ -89,8 +89,9 @@ def run_plot(args: argparse.Namespace) -> int:
     with args.phases.phase("reading"):
         fan = read_fan(args.fan)
     if args.section is not None:
-        if args.graph is not None:
-            raise InputError("--section and --graph are two different pictures: give one of them")
+        for name, value in (("--graph", args.graph), ("--planar", args.planar)):
+            if value is not None:
+                raise InputError(f"--section and {name} are two different pictures: give one of them")
         from ..polyhedra.section import fan_section
 
         with args.phases.phase("section"):
@@ -111,9 +112,10 @@ def run_plot(args: argparse.Namespace) -> int:
     if suffix == ".html" and args.graph is not None:
         raise InputError("the graphs of cones are static pictures: write a .png, .svg or .pdf")
     if suffix == ".html":
-        if data.planar:
+        if data.fan.lineality:
             raise InputError("the interactive 3D view (.html) is for fans of surfaces with four punctures; this is "
-                             "the fan of a planar point set (drawn as its dual graph): write a .png, .svg or .pdf")
+                             "the fan of a planar point set (drawn as its dual graph; --section draws its section "
+                             "in 3D): write a .png, .svg or .pdf")
         if data.ambient_dim != 4:
             raise InputError(
                 f"the interactive 3D view (.html) is for fans of surfaces with four punctures; this fan has "
@@ -188,7 +190,7 @@ def _statistics_picture(args: argparse.Namespace, data: object, suffix: str) -> 
 def section_values(text: str, ambient_dim: int) -> dict[int, Fraction]:
     """``--section``'s coordinates: "barycentre" (w4, w5, ... at 1/n) or "w4=1/5,w6=1/7"."""
     if ambient_dim < 5:
-        raise InputError(f"--section is for fans of five or more punctures (this fan has {ambient_dim}); "
+        raise InputError(f"--section is for fans of five or more punctures or points (this fan has {ambient_dim}); "
                          "draw it whole")
     if text == "barycentre":
         from ..polyhedra.section import barycentre_values

@@ -131,7 +131,7 @@ def plot_fan(
         heading += f"\nsection {where} of the fan in R^{data.cut.original.ambient_dim}: {len(data.cones)} cones meet it"
     if graph is not None:
         picture = _dual_graph(data, flips, labels, triangulations, heading, graph)
-    elif data.planar:  # its cones live modulo the lineality space: no section by the simplex
+    elif data.fan.lineality:  # its cones live modulo the lineality space: no section by the simplex
         picture = _dual_graph(data, flips, labels, triangulations, heading)
     elif n == 3:
         picture = _section_triangle(data, flips, labels, triangulations, heading)
@@ -407,7 +407,7 @@ def _dual_graph(data: FanSection, flips: str, labels: bool, triangulations: bool
                 graph: str = "dual") -> FanPicture:
     from . import graphs
 
-    where = f" ({data.ambient_dim} points)" if data.planar else ""
+    where = f" ({data.ambient_dim} points)" if data.planar and data.cut is None else ""
     draw = graphs.orbit_graph if graph == "orbits" else graphs.dual_graph
     fig, record = draw(data, labels=labels, heading=heading + where)
     picture = FanPicture("orbit graph" if graph == "orbits" else "dual graph", fig)

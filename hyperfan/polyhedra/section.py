@@ -13,6 +13,19 @@ section of the fan is again a fan in the orthant, of dimension ``|F|``, drawn li
 surface with ``|F|`` punctures.  Everything is exact (the fast double description of
 :meth:`~.cone.Cone.in_orthant`); only the cones whose section is full-dimensional are kept.
 
+Only the cones' facet normals are read, so a fan with a lineality space ``L`` is cut the same
+way: its cones are ``{w : a . w >= 0}`` with every normal ``a`` vanishing on ``L``, and the
+section is that of the fan restricted to the orthant, whose cones are pointed (no quotient by
+``L`` is needed).  For the secondary fan of a planar point set (heights ``w``, ``L`` the affine
+functions) this loses nothing: ``L`` holds the constants, so every class of heights modulo ``L``
+has representatives in the orthant, and the section of the complete fan tiles the smaller
+simplex.  At the barycentre (every fixed height ``1/n``) the slice passes through the constant
+heights, which lie in every cone: every section cone holds the centre ``(1, ..., 1)`` of the
+smaller simplex.  With ``n - 4`` of ``n`` heights fixed the slice has dimension 3 and, when no
+affine function vanishes at the fixed points and sums to zero over the free ones, maps one to
+one into ``R^n / L``; for six points it is then a neighbourhood of the origin there, met by
+every maximal cone (the 14 triangulations of a hexagon, below).
+
 >>> from hyperfan.polyhedra.fan import Fan
 >>> fan = Fan([(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)], [[0, 1, 3], [1, 2, 3], [0, 2, 3]])
 >>> cut = fan_section(fan, {2: Fraction(1, 4)})
@@ -30,6 +43,18 @@ left out:
 
 >>> fan_section(fan, {2: Fraction(1, 3)}).cones
 (1, 2)
+
+The hexagon's secondary fan (in ``R^6``, with a 3-dimensional lineality space) at the
+barycentre: every one of its 14 cones meets the section, and holds its centre.
+
+>>> from hyperfan.planar.fan import secondary_fan
+>>> from hyperfan.planar.points import PointConfiguration
+>>> hexagon = secondary_fan(PointConfiguration([(2, 0), (1, 2), (-1, 2), (-2, 0), (-1, -2), (1, -2)]))
+>>> cut = fan_section(hexagon, barycentre_values(6, [4, 5]))
+>>> len(hexagon.fan_cones), len(cut.cones), cut.fan.ambient_dim, cut.fan.lineality
+(14, 14, 4, ())
+>>> all(cone.cone.contains((1, 1, 1, 1)) for cone in cut.fan.fan_cones)
+True
 """
 
 from __future__ import annotations
@@ -87,8 +112,6 @@ def barycentre_values(ambient_dim: int, fixed: Sequence[int]) -> dict[int, Fract
 
 def _check(fan: Fan, fixed: Mapping[int, Any]) -> dict[int, Fraction]:
     n = fan.ambient_dim
-    if fan.lineality:
-        raise InputError("a section by fixed coordinates is for fans in the orthant (this fan has a lineality space)")
     values: dict[int, Fraction] = {}
     for j, c in fixed.items():
         if not isinstance(j, int) or not 0 <= j < n:
@@ -108,7 +131,7 @@ def _check(fan: Fan, fixed: Mapping[int, Any]) -> dict[int, Fraction]:
 
 
 def fan_section(fan: Fan, fixed: Mapping[int, Any]) -> CoordinateSection:
-    """The section of ``fan`` (in the orthant) by the coordinates ``fixed`` (``{j: c_j}``, exact
+    """The section of ``fan`` (in the orthant, or restricted to it) by the coordinates ``fixed`` (``{j: c_j}``, exact
     numbers): see the module docstring."""
     values = _check(fan, fixed)
     n = fan.ambient_dim

@@ -108,6 +108,14 @@ def test_plot_planar_pictures(tmp_path, capsys):
     assert "gallery of 14 regular triangulations" in capsys.readouterr().out
     assert main(["plot", str(fan), "-o", str(tmp_path / "p.pdf"), "--planar", "polytope"]) == 0
     assert "dimension 3 written" in capsys.readouterr().out and (tmp_path / "p.pdf").read_bytes()[:4] == b"%PDF"
+    # issue 17: the planar fan's section (heights w4, w5 fixed), drawn like a fan of four punctures
+    assert main(["plot", str(fan), "-o", str(tmp_path / "s.png"), "--section"]) == 0
+    assert "projection of 14 maximal cones written" in capsys.readouterr().out  # all meet it at the barycentre
+    assert main(["plot", str(fan), "-o", str(tmp_path / "s.html"), "--section", "w4=1/3,w5=1/10"]) == 0
+    cones = int(capsys.readouterr().out.split("3D view of ")[1].split()[0])
+    assert 0 < cones < 14 and "section w4 = 1\\u002f3, w5 = 1\\u002f10" in (tmp_path / "s.html").read_text()
+    assert main(["plot", str(fan), "-o", str(tmp_path / "x.png"), "--section", "--planar", "gallery"]) == 2
+    assert "two different pictures" in capsys.readouterr().err and not (tmp_path / "x.png").exists()
 
 
 @pytest.mark.parametrize("arguments,message", [

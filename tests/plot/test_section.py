@@ -75,3 +75,66 @@ def test_section_at_any_height_covers_it(sphere5, value):
 def test_bad_sections(sphere5, fixed, message):
     with pytest.raises(InputError, match=message):
         fan_section(sphere5, fixed)
+
+
+# -- planar fans: a lineality space (the affine heights), cut in the orthant ----------------
+
+HEXAGON = [(2, 0), (1, 2), (-1, 2), (-2, 0), (-1, -2), (1, -2)]
+PENTAGON_AND_CENTRE = [(0, 0), (4, 0), (5, 3), (2, 5), (-1, 3), (2, 2)]  # tests/data/planar/pent1.points
+
+
+@pytest.fixture(scope="module")
+def planar_fans():
+    from hyperfan.planar.fan import secondary_fan
+    from hyperfan.planar.points import PointConfiguration
+
+    return {name: secondary_fan(PointConfiguration(points))
+            for name, points in (("hexagon", HEXAGON), ("pentagon", PENTAGON_AND_CENTRE))}
+
+
+def _check_planar_section(fan, cut) -> None:
+    """The section is a fan of the four free heights (verified), tiling their simplex exactly,
+    and each section cone is the regular triangulation of its interior points' heights, found
+    independently by one exact lower hull."""
+    from hyperfan.planar.lower_hull import regular_triangulation
+
+    assert cut.fan.ambient_dim == 4 and cut.fan.lineality == () and len(cut.free) == 4
+    assert cut.fan.verify().is_valid
+    volumes = [p.volume for p in FanSection(cut).section_polytopes()]
+    assert sum(volumes) == 1 and all(v > 0 for v in volumes)
+    assert len(set(cut.cones)) == len(cut.cones)  # one section cone per cone met
+    for k, cone in enumerate(cut.fan.fan_cones):
+        inner = [sum(cut.fan.rays[i][c] for i in cone.ray_indices) for c in range(4)]  # interior point
+        heights = cut.lift(inner)
+        assert sum(heights) == 1 and all(heights[j] == c for j, c in cut.fixed.items())
+        assert regular_triangulation(fan.config, heights).triangles == fan.fan_cones[cut.cones[k]].triangulation.triangles
+
+
+def test_planar_section_at_the_barycentre_meets_every_cone(planar_fans):
+    """Issue 17: the planar fan's section.  At the barycentre the slice goes through the constant
+    heights, in every cone; for six points in general position it maps onto R^6 / L, so all 14
+    triangulations of the hexagon (the associahedron's vertices) meet it, around its centre."""
+    hexagon = planar_fans["hexagon"]
+    assert hexagon.lineality_dim == 3 and len(hexagon.fan_cones) == 14
+    cut = fan_section(hexagon, barycentre_values(6, [4, 5]))
+    assert cut.cones == tuple(range(14))
+    assert all(cone.cone.contains((1, 1, 1, 1)) for cone in cut.fan.fan_cones)
+    _check_planar_section(hexagon, cut)
+    pentagon = planar_fans["pentagon"]  # with an inner point: triangulations that leave it out, too
+    cut = fan_section(pentagon, barycentre_values(6, [4, 5]))
+    assert len(cut.cones) == len(pentagon.fan_cones)
+    assert any(not pentagon.fan_cones[i].triangulation.is_fine for i in cut.cones)
+    _check_planar_section(pentagon, cut)
+
+
+@settings(max_examples=12, deadline=None)
+@given(st.sampled_from(["hexagon", "pentagon"]), st.sampled_from([(4, 5), (0, 3), (1, 5)]),
+       st.fractions(min_value=Fraction(1, 40), max_value=Fraction(7, 10), max_denominator=40),
+       st.fractions(min_value=0, max_value=Fraction(1, 4), max_denominator=40))
+def test_planar_section_at_any_heights(planar_fans, name, fixed, first, second):
+    """Fixing two heights anywhere (sum below 1): a valid fan tiling the simplex, each cone the
+    regular triangulation of its points' heights; away from the barycentre fewer cones may meet."""
+    fan = planar_fans[name]
+    cut = fan_section(fan, {fixed[0]: first, fixed[1]: second})
+    assert cut.free == tuple(i for i in range(6) if i not in fixed)
+    _check_planar_section(fan, cut)
