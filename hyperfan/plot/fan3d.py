@@ -7,6 +7,11 @@ towards its centre by the factor ``shrink`` so that the inner ones can be seen b
 outer ones; drag to rotate, scroll to zoom, click a cone in the legend to hide it (double
 click: show only it), hover for its rays and triangulation.  The 2-dimensional faces that
 need several flips are drawn unshrunk in translucent red (a legend entry of their own).
+
+The view fills the window (the page's CSS gives the plot the whole height).  The legend
+scrolls, and folds: the button "legend" in the top left corner shows or hides it; it starts
+open for at most :data:`LEGEND_OPEN_UP_TO` cones and folded for more (then hover names the
+cones).  The scene has a faint tint so that its extent can be seen (and tested).
 """
 
 from __future__ import annotations
@@ -19,7 +24,10 @@ from .extras import require
 from .fan_geometry import TETRAHEDRON, FanSection, greedy_colouring, to_page
 from .fan_pictures import PALETTE, SEVERAL_FLIPS_COLOUR
 
-__all__ = ["fan_3d_figure", "write_fan_html"]
+__all__ = ["fan_3d_figure", "write_fan_html", "LEGEND_OPEN_UP_TO"]
+
+LEGEND_OPEN_UP_TO = 50  # cones; a longer legend starts folded
+SCENE_TINT = "#f4f6fa"  # the scene's background, a little darker than the white page
 
 
 def fan_3d_figure(fan: Any, shrink: float = 0.8, title: str | None = None) -> Any:
@@ -104,11 +112,23 @@ def fan_3d_figure(fan: Any, shrink: float = 0.8, title: str | None = None) -> An
     where = data.section_text()
     heading = title or (f"{len(polytopes)} maximal cones met by the section {where} of the fan in R^{data.cut.original.ambient_dim}"
                         if where else f"{len(polytopes)} maximal cones, section by w0+w1+w2+w3 = 1") + f" (cones shrunk by {shrink})"
+    legend_open = len(polytopes) <= LEGEND_OPEN_UP_TO
+    show, hide = [{"showlegend": True}], [{"showlegend": False}]
+    # plotly's toggle: with no button active (-1) a click applies args and makes it active, a click
+    # on the active button applies args2 and makes none active
+    fold = dict(type="buttons", direction="right", active=-1, showactive=False, x=0.0, xanchor="left", y=1.0, yanchor="top",
+                pad=dict(l=4, t=4), bgcolor="white", font=dict(size=11),
+                buttons=[dict(label="legend", method="relayout", args=hide if legend_open else show,
+                              args2=show if legend_open else hide)])
     layout = go.Layout(
-        title=dict(text=heading, font=dict(size=14)),
-        # the camera close enough that the tetrahedron fills the scene (plotly's default leaves a third empty)
+        title=dict(text=heading, font=dict(size=14), x=0.5, xanchor="center"),
+        showlegend=legend_open,
+        updatemenus=[fold],
+        # the camera close enough that the tetrahedron fills the scene (plotly's default leaves a third
+        # empty), aimed a little above its centre so that it sits in the middle of the window
         scene=dict(xaxis=dict(visible=False), yaxis=dict(visible=False), zaxis=dict(visible=False), aspectmode="data",
-                   camera=dict(eye=dict(x=0.95, y=0.95, z=0.8))),
+                   bgcolor=SCENE_TINT,
+                   camera=dict(eye=dict(x=0.95, y=0.95, z=0.8), center=dict(x=0, y=0, z=0.15))),
         # a long legend scrolls inside the window (plotly.js gives it a scroll bar)
         legend=dict(itemclick="toggle", itemdoubleclick="toggleothers", yanchor="top", y=1.0, font=dict(size=11),
                     title=dict(text="cones (click: hide, double click: only)")),
