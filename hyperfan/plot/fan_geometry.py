@@ -25,11 +25,12 @@ inequality).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from fractions import Fraction
 from pathlib import Path
 from typing import Any, Sequence
 
+from ..cached import cached_property
 from ..errors import FormatError
 
 __all__ = [
@@ -128,13 +129,30 @@ class SectionPolygon:
 
 @dataclass(frozen=True)
 class SectionPolytope:
-    """A maximal cone of a fan in R^4, cut by the simplex: a convex polytope, by its faces."""
+    """A maximal cone of a fan in R^4, cut by the simplex: a convex polytope, by its faces;
+    ``points`` are the section points of all the fan's rays (barycentric, exact)."""
 
     cone: int
     label: str
     rays: tuple[int, ...]
     faces: tuple[tuple[int, ...], ...]  # each facet's rays in cyclic order
-    volume: Fraction  # as a fraction of the simplex's volume, exact
+    points: Sequence[tuple[Fraction, ...]] = field(repr=False, compare=False)
+
+    @cached_property
+    def volume(self) -> Fraction:
+        """The volume as a fraction of the simplex's, exactly (computed when asked: the
+        pictures do not need it, and it is most of the cost of a section of 10^3 cones)."""
+        points = self.points
+        centre = tuple(sum(points[i][k] for i in self.rays) / len(self.rays) for k in range(4))
+        volume = Fraction(0)
+        for face in self.faces:
+            a = points[face[0]]
+            for b, c in zip((points[i] for i in face[1:-1]), (points[i] for i in face[2:])):
+                # volume of the tetrahedron (centre, a, b, c) in barycentric coordinates 1..3,
+                # as a fraction of the simplex's volume (which is 1/6 there)
+                vectors = [[x[k] - centre[k] for k in (1, 2, 3)] for x in (a, b, c)]
+                volume += abs(_det3(*vectors))
+        return volume
 
 
 class FanSection:
@@ -337,16 +355,7 @@ class FanSection:
                 faces.append(_order_face(tuple(sorted(facet.rays)), points))
             if not faces:
                 raise FormatError(f"cone {index} has no facets in the fan file; cannot draw its polytope")
-            centre = tuple(sum(points[i][k] for i in cone.ray_indices) / len(cone.ray_indices) for k in range(4))
-            volume = Fraction(0)
-            for face in faces:
-                a = points[face[0]]
-                for b, c in zip((points[i] for i in face[1:-1]), (points[i] for i in face[2:])):
-                    # volume of the tetrahedron (centre, a, b, c) in barycentric coordinates 1..3,
-                    # as a fraction of the simplex's volume (which is 1/6 there)
-                    vectors = [[x[k] - centre[k] for k in (1, 2, 3)] for x in (a, b, c)]
-                    volume += abs(_det3(*vectors))
-            result.append(SectionPolytope(index, self.labels[index], tuple(sorted(cone.ray_indices)), tuple(faces), volume))
+            result.append(SectionPolytope(index, self.labels[index], tuple(sorted(cone.ray_indices)), tuple(faces), points))
         self.__dict__["_polytopes"] = result
         return result
 

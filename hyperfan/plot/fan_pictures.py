@@ -49,6 +49,9 @@ __all__ = ["FanPicture", "plot_fan", "PALETTE", "SEVERAL_FLIPS_COLOUR"]
 PALETTE = ["#a6cee3", "#fdbf6f", "#b2df8a", "#fb9a99", "#cab2d6", "#ffff99", "#d9d9d9", "#80cdc1", "#f4cae4", "#e6f5c9"]
 SEVERAL_FLIPS_COLOUR = "#b2182b"
 LABEL_LIMIT = 300  # cones lettered on a projection at most (beyond, labels would be specks)
+# the default title gives the f-vector of fans up to this many maximal cones: counting every face
+# takes seconds for 10^4 cones (issue 17's 10 s per picture), and 'hyperfan fan' reports it
+F_VECTOR_IN_TITLE_UP_TO = 2000
 EDGE_COLOUR = "#222222"
 
 
@@ -85,7 +88,7 @@ class FanPicture:
 
 def _title(data: FanSection) -> str:
     text = f"{len(data.cones)} maximal cones"
-    if data.f_vector:
+    if len(data.cones) <= F_VECTOR_IN_TITLE_UP_TO and data.f_vector:
         text += ", f-vector " + " ".join(map(str, data.f_vector))
     if data.surface is not None:
         from ..surface.formats import to_data

@@ -13,7 +13,13 @@
     those facets is.
 
 Every colour and mark has a legend entry.  Layout: networkx's spring layout (seeded, so the
-same fan gives the same picture) up to :data:`SPRING_LIMIT` nodes, its spectral layout above.
+same fan gives the same picture) up to :data:`SPRING_LIMIT` nodes; above, Brandes and Pich's
+pivot MDS (:func:`pivot_mds`), written here over scipy's compiled breadth-first search because
+networkx's layouts of large graphs are too slow for the issue's 10 s: its spring layout is
+quadratic per iteration, and its spectral layout (ARPACK, smallest eigenvalues of the
+Laplacian) took 9.2 s for the 10,493 cones of ``benchmarks/bench_plot.py``'s random torus,
+pivot MDS a fraction of a second.  It keeps graph distances (cones a few flips apart stay close),
+and is deterministic.
 """
 
 from __future__ import annotations
@@ -25,7 +31,7 @@ from typing import Any
 from .extras import pyplot, require
 from .fan_geometry import FanSection
 
-__all__ = ["graph_layout", "dual_graph", "orbit_graph", "SPRING_LIMIT"]
+__all__ = ["graph_layout", "pivot_mds", "dual_graph", "orbit_graph", "SPRING_LIMIT"]
 
 SPRING_LIMIT = 500
 SEVERAL = "#b2182b"
@@ -35,23 +41,60 @@ RAYS_COLOURS = ["#fee8c8", "#fdbb84", "#ef6548", "#b30000", "#7f0000", "#49006a"
 
 
 def graph_layout(count: int, edges: list[tuple[int, int]], spread: float = 1.0) -> list[tuple[float, float]]:
-    """Positions of ``count`` nodes (floats, in [-1, 1]^2), from networkx."""
-    nx = require("networkx")
-    graph = nx.Graph()
-    graph.add_nodes_from(range(count))
-    graph.add_edges_from(edges)
+    """Positions of ``count`` nodes (floats, in [-1, 1]^2): networkx's spring layout, or
+    :func:`pivot_mds` above :data:`SPRING_LIMIT` nodes."""
     if count == 1:
         return [(0.0, 0.0)]
     if count <= SPRING_LIMIT:
+        nx = require("networkx")
+        graph = nx.Graph()
+        graph.add_nodes_from(range(count))
+        graph.add_edges_from(edges)
         iterations = 200 if count <= 300 else 60
         pos = nx.spring_layout(graph, seed=17, iterations=iterations, k=spread / math.sqrt(count))
+        xs = [float(pos[v][0]) for v in range(count)]
+        ys = [float(pos[v][1]) for v in range(count)]
     else:
-        pos = nx.spectral_layout(graph)
-    xs = [pos[v][0] for v in range(count)]
-    ys = [pos[v][1] for v in range(count)]
+        xs, ys = pivot_mds(count, edges)
     cx, cy = (max(xs) + min(xs)) / 2, (max(ys) + min(ys)) / 2
     half = max(max(xs) - min(xs), max(ys) - min(ys), 1e-9) / 2
     return [((x - cx) / half, (y - cy) / half) for x, y in zip(xs, ys)]
+
+
+def pivot_mds(count: int, edges: list[tuple[int, int]], pivots: int = 50) -> tuple[list[float], list[float]]:
+    """Brandes and Pich's pivot MDS ("Eigensolver methods for progressive multidimensional
+    scaling of large data", 2006): the graph distances from ``pivots`` nodes chosen farthest
+    first (from node 0; breadth-first searches), squared and double-centred, and the two leading
+    left singular vectors of that ``count x pivots`` matrix, scaled by their singular values, as
+    the coordinates.  Nodes
+    that no search reaches (another component) count as one step beyond the farthest."""
+    np = require("numpy")
+    sparse = require("scipy.sparse")
+    csgraph = require("scipy.sparse.csgraph")
+    ends = np.array(edges, dtype=np.int64).reshape(-1, 2)
+    ones = np.ones(len(ends))
+    adjacency = sparse.coo_matrix((np.concatenate([ones, ones]), (np.concatenate([ends[:, 0], ends[:, 1]]),
+                                   np.concatenate([ends[:, 1], ends[:, 0]]))), shape=(count, count)).tocsr()
+    pivots = min(pivots, count)
+    distances = np.empty((count, pivots))
+    nearest = np.full(count, np.inf)
+    node = 0
+    for j in range(pivots):
+        distances[:, j] = csgraph.shortest_path(adjacency, unweighted=True, directed=True, indices=node)
+        nearest = np.minimum(nearest, distances[:, j])
+        node = int(np.argmax(nearest))  # the next pivot: the farthest from those chosen (unreached first)
+    reached = np.isfinite(distances)
+    distances[~reached] = distances[reached].max() + 1
+    squared = distances ** 2
+    centred = squared - squared.mean(axis=0) - squared.mean(axis=1)[:, None] + squared.mean()
+    matrix = -0.5 * centred
+    # the left singular vectors times the singular values are matrix @ (the right ones): those
+    # are the eigenvectors of the small pivots x pivots matrix matrix^T matrix
+    _, right = np.linalg.eigh(matrix.T @ matrix)
+    coordinates = matrix @ right[:, ::-1][:, :2]
+    if coordinates.shape[1] < 2:  # a single pivot: one coordinate
+        coordinates = np.column_stack([coordinates[:, 0], np.zeros(count)])
+    return [float(x) for x in coordinates[:, 0]], [float(y) for y in coordinates[:, 1]]
 
 
 def _facet_kinds(data: FanSection) -> dict[tuple[int, int], tuple[int, bool]]:

@@ -141,7 +141,27 @@ def fan_section(fan: Fan, fixed: Mapping[int, Any]) -> CoordinateSection:
     cones: list[Cone] = []
     origin: list[int] = []
     sources: list[list[tuple[tuple[int, ...], frozenset[int]]]] = []  # per section cone: (inequality, facet)
+    # A cone meets the slice beyond the origin only if its generators lie on both sides of each
+    # hyperplane g_j(w) = s w_j - c_j sum_F w_i = 0 that the slice lies in (or on one): a sign test
+    # of every ray once, exact, so that the double description runs only for the cones that can meet it.
+    def signs(vector: Sequence[int]) -> tuple[int, ...]:
+        total = sum(vector[i] for i in free)
+        return tuple((g > 0) - (g < 0) for g in (s * vector[j] - c * total for j, c in values.items()))
+
+    ray_signs = [signs(r) for r in fan.rays]
+    both_ways = [any(signs(v)[k] for v in fan.lineality) for k in range(len(values))]  # a lineality direction crosses
+
+    def may_meet(record: FanCone) -> bool:
+        for k, crossed in enumerate(both_ways):
+            if not crossed:
+                seen = {ray_signs[i][k] for i in record.ray_indices}
+                if seen == {1} or seen == {-1}:
+                    return False
+        return True
+
     for index, record in enumerate(fan.fan_cones):
+        if not may_meet(record):
+            continue
         rows = []
         for facet in record.facets:
             a = facet.normal
