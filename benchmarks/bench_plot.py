@@ -99,11 +99,6 @@ def make_fan(name: str, cache: Path) -> Path:
     return path
 
 
-def pictures_of(fan: Any) -> list[str]:
-    planar = bool(fan.lineality)
-    return [p for p in PICTURES if p != ("orbit graph" if planar else "gallery")]
-
-
 def draw(picture: str, fan: Any, folder: Path) -> Callable[[], object]:
     """The picture as the library draws it (what ``hyperfan plot`` calls)."""
     from hyperfan.cli.plot_commands import section_values
@@ -147,27 +142,30 @@ def command_run(fan_file: Path, picture: str, folder: Path) -> dict[str, Any]:
 
 
 def run_fan(name: str, cache: Path) -> dict[str, Any]:
-    from hyperfan.io import read_fan
-
+    """Every picture of one fan: first as whole commands (while this process is small: a forked
+    child's peak memory counts the parent's pages until it executes), then alone, in this process."""
     fan_file = make_fan(name, cache)
-    started = time.perf_counter()
-    fan = read_fan(fan_file)
-    reading = time.perf_counter() - started
+    planar = FANS[name][0].startswith("planar ")
+    names = [p for p in PICTURES if p != ("orbit graph" if planar else "gallery")]
     rows = []
     with tempfile.TemporaryDirectory() as temp:
         folder = Path(temp)
-        for picture in pictures_of(fan):
-            print(f"{name}: {picture} ...", file=sys.stderr, flush=True)
-            load = os.getloadavg()[0]
+        for picture in names:
+            print(f"{name}: {picture} as a command ...", file=sys.stderr, flush=True)
+            rows.append({"picture": picture, "load_before": round(os.getloadavg()[0], 2),
+                         **command_run(fan_file, picture, folder)})
+        from hyperfan.io import read_fan
+
+        started = time.perf_counter()
+        fan = read_fan(fan_file)
+        reading = time.perf_counter() - started
+        for row in rows:
             begin = time.perf_counter()
-            draw(picture, fan, folder)()
-            alone = time.perf_counter() - begin
-            row = {"picture": picture, "picture_seconds": round(alone, 2), **command_run(fan_file, picture, folder),
-                   "load_before": round(load, 2)}
-            print(f"  {row['picture_seconds']} s alone, {row['command_seconds']} s as a command", file=sys.stderr)
-            rows.append(row)
-    return {"maximal_cones": len(fan.fan_cones), "ambient_dim": fan.ambient_dim,
-            "reading_seconds": round(reading, 2),
+            draw(row["picture"], fan, folder)()
+            row["picture_seconds"] = round(time.perf_counter() - begin, 2)
+            print(f"  {row['picture']}: {row['picture_seconds']} s alone, {row['command_seconds']} s as a command",
+                  file=sys.stderr)
+    return {"maximal_cones": len(fan.fan_cones), "ambient_dim": fan.ambient_dim, "reading_seconds": round(reading, 2),
             "made_by": ["hyperfan " + c for c in FANS[name]], "pictures": rows}
 
 
@@ -175,7 +173,8 @@ def markdown(results: dict[str, Any]) -> str:
     lines = [
         "# Pictures of large fans (issue 17)",
         "",
-        f"Written by `{results['command']}` on {results['date']}; {results['machine']['cpus']} cores, shared machine "
+        "Runs: " + "; ".join(sorted({f"`{e['run_by']}` on {e['date']}" for e in results["fans"].values()}))
+        + f".  {results['machine']['cpus']} cores, shared machine "
         "(load average before each picture in plot.json).  *picture*: drawing and writing it, the fan in memory; "
         "*command*: the whole `hyperfan plot` process (start-up and reading the fan file included).  Target: 10 s "
         "for up to 10^4 maximal cones.",
@@ -212,7 +211,7 @@ def main() -> int:
         "fans": {k: v for k, v in previous.get("fans", {}).items() if k not in names},  # other fans' rows kept
     }
     for name in names:
-        results["fans"][name] = run_fan(name, Path(args.cache)) | {"date": results["date"]}
+        results["fans"][name] = run_fan(name, Path(args.cache)) | {"date": results["date"], "run_by": results["command"]}
         results["fans"] = {k: results["fans"][k] for k in FANS if k in results["fans"]}
         output.parent.mkdir(parents=True, exist_ok=True)
         output.write_text(json.dumps(results, indent=1) + "\n")

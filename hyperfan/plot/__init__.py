@@ -9,7 +9,9 @@ they are missing.
     the section of the fan by the simplex (3 punctures), projections onto a face (4), the dual
     graph of the maximal cones (5 or more): :mod:`.fan_pictures`.
 ``write_fan_html(fan, "fan.html")``
-    the interactive 3D view for 4 punctures, one self-contained HTML file: :mod:`.fan3d`.
+    the interactive 3D view for 4 punctures (or a section), one self-contained HTML file:
+    :mod:`.fan3d`; its screenshot in headless Chromium, for the gallery and the tests:
+    :mod:`.browser`.
 ``statistics_picture(fan)``, ``triangulation_gallery(planar_fan)``, ``secondary_polytope_picture(planar_fan)``
     rays per cone, flips per facet and orbit sizes (:mod:`.statistics`); the regular
     triangulations and the secondary polytope of a planar fan (:mod:`.planar_pictures`); the

@@ -9,9 +9,9 @@ click: show only it), hover for its rays and triangulation.  The 2-dimensional f
 need several flips are drawn unshrunk in translucent red (a legend entry of their own).
 
 The view fills the window (the page's CSS gives the plot the whole height).  The legend
-scrolls, and folds: the button "legend" in the top left corner shows or hides it; it starts
-open for at most :data:`LEGEND_OPEN_UP_TO` cones and folded for more (then hover names the
-cones).  The scene has a faint tint so that its extent can be seen (and tested).
+scrolls, and folds: the button "show / hide the legend" in the top left corner does that; it
+starts open for at most :data:`LEGEND_OPEN_UP_TO` cones and folded for more (hover still names
+each cone).  The scene has a faint tint so that its extent can be seen (and tested).
 """
 
 from __future__ import annotations
@@ -118,7 +118,7 @@ def fan_3d_figure(fan: Any, shrink: float = 0.8, title: str | None = None) -> An
     # on the active button applies args2 and makes none active
     fold = dict(type="buttons", direction="right", active=-1, showactive=False, x=0.0, xanchor="left", y=1.0, yanchor="top",
                 pad=dict(l=4, t=4), bgcolor="white", font=dict(size=11),
-                buttons=[dict(label="legend", method="relayout", args=hide if legend_open else show,
+                buttons=[dict(label="show / hide the legend", method="relayout", args=hide if legend_open else show,
                               args2=show if legend_open else hide)])
     layout = go.Layout(
         title=dict(text=heading, font=dict(size=14), x=0.5, xanchor="center"),

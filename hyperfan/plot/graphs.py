@@ -112,20 +112,24 @@ def _facet_kinds(data: FanSection) -> dict[tuple[int, int], tuple[int, bool]]:
 
 
 def _draw_edges(ax, pos, kinds: dict[tuple[int, int], tuple[int, bool]], width: float, label_several: bool) -> list[str]:
-    """The edges, plain ones first and as one collection (fast for thousands); returns the
-    marks written on them."""
+    """The edges, as one collection per style (plain ones first; fast for thousands: the
+    24,274 cones of the 7-punctured sphere have 3,940 marked edges); returns the marks written
+    on them."""
     from matplotlib.collections import LineCollection
 
-    plain = [(pos[a], pos[b]) for (a, b), (f, nc) in kinds.items() if f <= 1 and not nc]
-    ax.add_collection(LineCollection(plain, colors=PLAIN_EDGE, linewidths=0.5 * width, zorder=1))
+    styles: dict[tuple[bool, bool], list[Any]] = {}
+    for (a, b), (flips, nc) in kinds.items():
+        styles.setdefault((flips > 1, nc), []).append((pos[a], pos[b]))
+    for (several, nc), segments in sorted(styles.items()):
+        if not several and not nc:
+            ax.add_collection(LineCollection(segments, colors=PLAIN_EDGE, linewidths=0.5 * width, zorder=1))
+            continue
+        ax.add_collection(LineCollection(segments, colors=SEVERAL if several else NONCOMMUTING,
+                                         linewidths=(1.9 if several else 1.3) * width, capstyle="round",
+                                         linestyles=[(0, (3, 1.5))] if nc else "solid", zorder=2))
     marks = []
     for (a, b), (flips, nc) in kinds.items():
-        if flips <= 1 and not nc:
-            continue
-        colour = SEVERAL if flips > 1 else NONCOMMUTING
         (x0, y0), (x1, y1) = pos[a], pos[b]
-        ax.plot([x0, x1], [y0, y1], color=colour, lw=(1.9 if flips > 1 else 1.3) * width,
-                linestyle=(0, (3, 1.5)) if nc else "-", zorder=2, solid_capstyle="round")
         if flips > 1 and label_several:
             ax.text((x0 + x1) / 2, (y0 + y1) / 2, str(flips), fontsize=6, ha="center", va="center", color="white",
                     bbox=dict(boxstyle="circle,pad=0.15", fc=SEVERAL, ec="none"), zorder=5)

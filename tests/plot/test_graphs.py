@@ -34,8 +34,11 @@ def test_dual_graph_marks_only_what_carries_information(fans):
         assert f"{k} rays ({n} cones)" in legend
     assert f"needing several flips ({len(several)};" in legend
     assert f"do not commute ({len(data.noncommuting_facets())})" in legend
-    red = [line for line in picture.figure.axes[0].lines if line.get_color() == SEVERAL_FLIPS_COLOUR]
-    assert len(red) == len(several)
+    from matplotlib.colors import to_rgba
+
+    red = [segment for collection in picture.figure.axes[0].collections if hasattr(collection, "get_segments")
+           and tuple(collection.get_colors()[0]) == to_rgba(SEVERAL_FLIPS_COLOUR) for segment in collection.get_segments()]
+    assert len(red) == len(several)  # one red edge per facet needing several flips (one collection of them)
 
 
 def test_orbit_graph_sizes_sum_to_the_cones(fans):
