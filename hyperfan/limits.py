@@ -32,6 +32,7 @@ from __future__ import annotations
 import json
 import re
 import sys
+from pathlib import Path
 from typing import Any
 
 from .errors import FormatError, InputError
@@ -40,6 +41,7 @@ __all__ = [
     "Limits",
     "LIMITS",
     "load_json",
+    "read_json",
     "check_digits",
     "check_dimension",
     "check_cones",
@@ -103,6 +105,20 @@ def load_json(text: str | bytes, where: str) -> Any:
         raise FormatError(f"{where}: malformed JSON at line {error.lineno}, column {error.colno}: {error.msg}") from None
     except RecursionError:  # Python's JSON decoder counts its nesting against the recursion limit
         raise FormatError(f"{where}: JSON nested more than {sys.getrecursionlimit():,} levels deep (hyperfan's files nest at most 6)") from None
+
+
+def read_json(path: str | Path, missing: str | None = None) -> Any:
+    """A JSON file's content, through :func:`load_json`; unreadable or malformed files are a
+    :class:`FormatError` (a missing one an :class:`InputError` with the message ``missing``, if
+    given)."""
+    try:
+        return load_json(Path(path).read_bytes(), str(path))
+    except FileNotFoundError:
+        if missing is None:
+            raise FormatError(f"cannot read {path}: no such file") from None
+        raise InputError(missing) from None
+    except OSError as error:
+        raise FormatError(f"cannot read {path}: {error.strerror}") from None
 
 
 def check_dimension(dim: int, where: str, what: str = "ambient dimension") -> None:

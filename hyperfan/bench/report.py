@@ -344,9 +344,9 @@ def report_csv(report: dict[str, Any]) -> str:
 
 
 def load_report(path: str | Path) -> dict[str, Any]:
-    from ..limits import load_json
+    from ..limits import read_json
 
-    return load_json(Path(path).read_bytes(), str(path))
+    return read_json(path)
 
 
 def command_line(argv: Sequence[str]) -> str:

@@ -23,7 +23,6 @@ from pathlib import Path
 from ..errors import InputError
 from ..numbers import available_backends
 from .arguments import positive_int
-from .output_paths import check_output_path
 
 DEFAULT_SURFACES = ["tetrahedron", "tetrahedron_generic", "torus3_polymake", "square_torus", "sphere5"]
 QUICK_SURFACES = ["thrice_punctured_sphere", "tetrahedron"]
@@ -65,7 +64,25 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     bench.add_argument("--no-write", action="store_true", help=argparse.SUPPRESS)  # the default now; old command lines keep working
     bench.add_argument("--markdown", action="store_true", help="print the table as markdown (with machine and command)")
     bench.add_argument("--table", metavar="JSON", help="do not run: print the table of an earlier run's backends.json")
-    bench.set_defaults(func=run_bench)
+    bench.set_defaults(func=run_bench, paths=report_paths)
+
+
+def _report_files(args: argparse.Namespace) -> tuple[str | None, str | None]:
+    """Where the report goes: ``--json`` and ``--csv``, or the files of ``--output-dir``."""
+    json_path, csv_path = args.json, args.csv
+    if args.output_dir:
+        json_path = json_path or str(Path(args.output_dir) / "backends.json")
+        csv_path = csv_path or str(Path(args.output_dir) / "backends.csv")
+    return json_path, csv_path
+
+
+def report_paths(args: argparse.Namespace) -> tuple[dict, dict]:
+    """The files checked before the run (``cli/output_paths.py``): the surfaces, the report's
+    files and the table read by ``--table``."""
+    json_path, csv_path = _report_files(args)
+    inputs = {f"--surface {name}": name for name in args.surface or []}
+    inputs["--table"] = args.table
+    return inputs, {"--json": json_path, "--csv": csv_path}
 
 
 def run_bench(args: argparse.Namespace) -> int:
@@ -94,15 +111,7 @@ def run_bench(args: argparse.Namespace) -> int:
         if not Path(path).is_file():
             where = "" if args.surface else " (hyperfan is not run from its repository: pass --surface FILE)"
             raise InputError(f"surface file {path} not found{where}")
-    json_path, csv_path = args.json, args.csv
-    if args.output_dir:  # a folder (checked before the command, cli/output_paths.py)
-        json_path = json_path or str(Path(args.output_dir) / "backends.json")
-        csv_path = csv_path or str(Path(args.output_dir) / "backends.csv")
-    from ..io.atomic import check_paths
-
-    check_paths({f"--surface {name}": name for name in args.surface or []}, {"--json": json_path, "--csv": csv_path})
-    for path, option in ((json_path, "--json"), (csv_path, "--csv")):
-        check_output_path(path, option)
+    json_path, csv_path = _report_files(args)
     repeats = args.repeat or (1 if args.quick else 3)
     if repeats < 1:
         raise InputError("--repeat must be at least 1")

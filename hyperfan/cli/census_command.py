@@ -29,18 +29,21 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     census.add_argument("-o", "--output", help="also write the rows as JSON to this file")
     census.add_argument("--markdown", help="also write the table to this Markdown file")
     add_quiet_argument(census)
-    census.set_defaults(func=run)
+    census.set_defaults(func=run, paths=spec_paths)
 
 
-def run(args: argparse.Namespace) -> int:
-    from ..io.atomic import check_paths
-
-    check_paths({"the spec": args.spec}, {"-o": args.output, "--markdown": args.markdown})
+def spec_paths(args: argparse.Namespace) -> tuple[dict, dict]:
+    """The surface files the spec lists, as inputs (``cli/output_paths.py``): as written and
+    relative to the spec's folder."""
     spec = read_spec(args.spec)
     listed = [e["file"] for e in spec["surfaces"] if isinstance(e, dict) and isinstance(e.get("file"), str)]
     inputs = {f"the surface file {name} of the spec": name for name in listed}
     inputs.update({f"the surface file {name} of the spec ": str(Path(spec["_folder"]) / name) for name in listed})
-    check_paths(inputs, {"-o": args.output, "--markdown": args.markdown})
+    return inputs, {}
+
+
+def run(args: argparse.Namespace) -> int:
+    spec = read_spec(args.spec)
     check_jobs(args.jobs if args.jobs is not None else int(spec.get("jobs", 1)), args.oversubscribe,
                "--jobs" if args.jobs is not None else "the spec's jobs")
     with args.phases.phase("census", "surfaces") as progress:

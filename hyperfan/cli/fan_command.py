@@ -11,7 +11,7 @@ from ..io import write_fan
 from ..limits import check_surface
 from ..secondary.traversal import secondary_fan
 from .progress import add_quiet_argument
-from .fan_scale import add_scale_arguments, check_scale_paths, run_scale, uses_scale
+from .fan_scale import add_scale_arguments, run_scale, scale_paths, uses_scale
 from ..surface.formats import read_surface
 
 
@@ -41,7 +41,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "pip install 'hyperfan[backends]'); the fan is the same with every one",
     )
     add_scale_arguments(fan)
-    fan.set_defaults(func=run_fan)
+    fan.set_defaults(func=run_fan, paths=scale_paths)
 
 
 def output_format(args: argparse.Namespace) -> str:
@@ -54,7 +54,6 @@ def output_format(args: argparse.Namespace) -> str:
 
 def run_fan(args: argparse.Namespace) -> int:
     phases = args.phases
-    check_scale_paths(args)
     with phases.phase("reading"):
         surface = read_surface(args.surface)
         check_surface(surface, args.surface)

@@ -11,7 +11,7 @@ from ..errors import InputError
 from ..io import write_fan
 from .arguments import seconds, check_jobs
 
-__all__ = ["add_scale_arguments", "uses_scale", "run_scale", "check_scale_paths"]
+__all__ = ["add_scale_arguments", "uses_scale", "run_scale", "scale_paths"]
 
 
 def add_scale_arguments(parser: argparse.ArgumentParser) -> None:
@@ -64,15 +64,15 @@ def add_scale_arguments(parser: argparse.ArgumentParser) -> None:
     )
 
 
-def check_scale_paths(args: argparse.Namespace) -> None:
-    """Refuse, before reading anything, outputs that would overwrite the surface file or each
-    other (``--checkpoint X.jsonl -o X.jsonl``, ``-o`` onto the checkpoint's cone stream)."""
-    from ..io.atomic import check_paths
+def scale_paths(args: argparse.Namespace) -> tuple[dict, dict]:
+    """The file a checkpoint adds to the outputs checked before the run (``cli/output_paths.py``):
+    its cone stream, unless the cones stream to ``-o``."""
+    streamed = bool(args.output) and args.output.endswith(".jsonl") and args.format is None
+    if not args.checkpoint or streamed:
+        return {}, {}
     from ..secondary.checkpoint import stream_path_of
 
-    streamed = bool(args.output) and args.output.endswith(".jsonl") and args.format is None
-    stream = str(stream_path_of(args.checkpoint)) if args.checkpoint and not streamed else None
-    check_paths({"the surface": args.surface}, {"-o": args.output, "--checkpoint": args.checkpoint, "the cone stream": stream})
+    return {}, {"the cone stream": str(stream_path_of(args.checkpoint))}
 
 
 def uses_scale(args: argparse.Namespace) -> bool:

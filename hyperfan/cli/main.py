@@ -34,7 +34,7 @@ from .. import __version__
 from ..errors import HyperfanError, InputError
 from ..limits import LIMITS
 from .arguments import positive_int
-from .output_paths import check_output_options
+from .output_paths import check_command_paths
 from .progress import Phases
 
 STARTED = time.perf_counter()  # the console script's wall time counts from here (see Phases)
@@ -118,7 +118,7 @@ def main(argv: Sequence[str] | None = None, started: float | None = None) -> int
     collecting = gc.isenabled()
     gc.disable()
     try:
-        check_output_options(args)
+        check_command_paths(args)
         return int(args.func(args) or 0)
     except InputError as error:
         print(f"hyperfan {args.command}: error: {error}", file=sys.stderr)

@@ -1,20 +1,35 @@
-"""Output paths are checked before the work starts: :func:`check_output_path`.
+"""A command's files are checked before the work starts: :func:`check_command_paths`.
 
-A run that computes for an hour and then cannot write its result has lost the hour.  So
-:func:`~hyperfan.cli.main.main` checks every output option of the command line
-(:data:`OUTPUT_OPTIONS`) before it runs the command: the folder must exist and be writable,
-and the path must not be a folder.
+A run that computes for an hour and then cannot write its result has lost the hour, and one
+that writes its result over its input has lost the input.  So :func:`~hyperfan.cli.main.main`
+collects, for whatever command it runs, the input files (:data:`INPUT_ARGUMENTS`) and the
+output options (:data:`OUTPUT_OPTIONS`) of the command line, plus the files a command adds
+through its parser's ``paths`` default (a function ``args -> (inputs, outputs)``: the cone
+stream of a checkpoint, the files a census spec lists, the files ``bench --output-dir``
+writes), and passes them to the one check, :func:`hyperfan.io.atomic.check_paths`: every
+output must be writable, and none may be an input or another output.
 """
 
 from __future__ import annotations
 
 import argparse
-import os
 from pathlib import Path
+from typing import Callable, Optional
 
 from ..errors import InputError
 
-__all__ = ["OUTPUT_OPTIONS", "check_output_path", "check_output_options"]
+__all__ = ["INPUT_ARGUMENTS", "OUTPUT_OPTIONS", "Paths", "check_command_paths"]
+
+Paths = dict[str, Optional[str]]
+
+# argparse destination -> what messages call the file
+INPUT_ARGUMENTS = {
+    "surface": "the surface",
+    "fan": "the fan file",
+    "spec": "the spec",
+    "points": "the points file",
+    "check": "the certificate to check",
+}
 
 # argparse destination -> the option as the user writes it; a value that is not a string
 # (``verify --json`` and ``bench --markdown`` are switches) is no path and is not checked
@@ -28,28 +43,22 @@ OUTPUT_OPTIONS = {
 }
 
 
-def check_output_path(path: str | os.PathLike[str] | None, option: str = "-o") -> None:
-    """Refuse (:class:`InputError`, exit status 2) an output path hyperfan could not write:
-    a folder, a path in a missing folder or in a folder without write permission."""
-    if path is None:
-        return
-    target = Path(path)
-    if str(path) == "" or target.is_dir():
-        raise InputError(f"cannot write {path} ({option}): it is a folder, not a file")
-    folder = target.absolute().parent
-    if not folder.is_dir():
-        what = "is not a folder" if folder.exists() else "does not exist"
-        raise InputError(f"cannot write {path} ({option}): the folder {folder} {what}")
-    if not os.access(folder, os.W_OK | os.X_OK):
-        raise InputError(f"cannot write {path} ({option}): the folder {folder} is not writable")
+def _given(args: argparse.Namespace, names: dict[str, str]) -> Paths:
+    return {name: value for dest, name in names.items() if isinstance(value := getattr(args, dest, None), str)}
 
 
-def check_output_options(args: argparse.Namespace) -> None:
-    """:func:`check_output_path` for every output option of ``args`` that is set."""
-    for dest, option in OUTPUT_OPTIONS.items():
-        value = getattr(args, dest, None)
-        if isinstance(value, str):
-            check_output_path(value, option)
+def check_command_paths(args: argparse.Namespace) -> None:
+    """Refuse (:class:`InputError`, exit status 2) an output of ``args`` that could not be
+    written or that would overwrite an input or another output; before anything is read."""
+    from ..io.atomic import check_paths
+
     folder = getattr(args, "output_dir", None)
     if isinstance(folder, str) and not Path(folder).is_dir():
         raise InputError(f"--output-dir {folder}: no such folder")
+    inputs, outputs = _given(args, INPUT_ARGUMENTS), _given(args, OUTPUT_OPTIONS)
+    more: Optional[Callable[[argparse.Namespace], tuple[Paths, Paths]]] = getattr(args, "paths", None)
+    if more is not None:
+        extra_inputs, extra_outputs = more(args)
+        inputs.update(extra_inputs)
+        outputs.update(extra_outputs)
+    check_paths(inputs, outputs)

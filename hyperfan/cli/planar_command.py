@@ -33,9 +33,6 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run_planar(args: argparse.Namespace) -> int:
-    from ..io.atomic import check_paths
-
-    check_paths({"the points file": args.points}, {"-o": args.output})
     phases = args.phases
     with phases.phase("reading"):
         config = read_points(args.points)

@@ -77,9 +77,6 @@ def _suffix(path: str, allowed: tuple[str, ...]) -> str:
 
 
 def run_plot(args: argparse.Namespace) -> int:
-    from ..io.atomic import check_paths
-
-    check_paths({"the fan file": args.fan}, {"-o": args.output})
     from ..io import read_fan
     from ..plot.fan_geometry import FanSection
 
@@ -209,9 +206,6 @@ def section_values(text: str, ambient_dim: int) -> dict[int, Fraction]:
 
 
 def run_draw(args: argparse.Namespace) -> int:
-    from ..io.atomic import check_paths
-
-    check_paths({"the surface": args.surface}, {"-o": args.output})
     from ..plot.surface_pictures import draw_surface
     from ..surface.formats import read_surface
 

@@ -7,7 +7,7 @@ import argparse
 from ..errors import FormatError
 from ..io import atomic_write, read_fan
 from ..numbers.text import json_dumps
-from ..secondary.checkpoint import read_json
+from ..limits import read_json
 from ..polyhedra.polytopal import check_certificate, polytopality
 from ..polyhedra.verify import verify
 from .progress import add_quiet_argument
@@ -56,9 +56,6 @@ def run_verify(args: argparse.Namespace) -> int:
 
 
 def run_polytopal(args: argparse.Namespace) -> int:
-    from ..io.atomic import check_paths
-
-    check_paths({"the fan file": args.fan}, {"--certificate": args.certificate})
     with args.phases.phase("reading"):
         fan = read_fan(args.fan)
     if args.check:

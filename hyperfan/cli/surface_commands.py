@@ -150,9 +150,6 @@ def run_cone(args: argparse.Namespace) -> int:
 
 
 def run_convert(args: argparse.Namespace) -> int:
-    from ..io.atomic import check_paths
-
-    check_paths({"the surface": args.surface}, {"-o": args.output})
     t = read_surface(args.surface)
     if args.output:
         write_surface(t, args.output, args.to)

@@ -14,8 +14,8 @@ write of the same path.
 Every file hyperfan writes goes through this writer, with one exception: the cone stream of
 a checkpoint (:mod:`hyperfan.secondary.checkpoint`) is appended to while the run goes on and
 ``fsync``-ed before every state that covers it, and its covered part is guarded by a hash.
-:func:`check_paths` refuses an output that is an input, or another output, before a command
-computes anything.
+:func:`check_paths` refuses, before a command computes anything, an output it could not
+write, or that is an input or another output.
 
 >>> import tempfile, pathlib
 >>> folder = pathlib.Path(tempfile.mkdtemp())
@@ -30,13 +30,12 @@ from __future__ import annotations
 
 import contextlib
 import os
-import secrets
 from pathlib import Path
 from typing import IO, Iterator
 
 from ..errors import FormatError, InputError
 
-__all__ = ["atomic_write", "atomic_writer", "fsync_folder", "check_paths"]
+__all__ = ["atomic_write", "atomic_writer", "fsync_folder", "check_paths", "check_writable"]
 
 
 def fsync_folder(folder: str | Path) -> None:
@@ -82,6 +81,12 @@ def _alive(pid: int) -> bool:
     return True
 
 
+def _random_tag() -> str:
+    """Twelve random hex digits for a temporary name (``os.urandom``: the ``secrets`` module
+    would cost every command's start-up its imports of ``hmac``, ``hashlib`` and ``base64``)."""
+    return os.urandom(6).hex()
+
+
 @contextlib.contextmanager
 def atomic_writer(path: str | Path, binary: bool = False) -> Iterator[IO]:
     """A text (UTF-8) or ``binary`` handle whose content replaces ``path`` atomically when the
@@ -92,7 +97,7 @@ def atomic_writer(path: str | Path, binary: bool = False) -> Iterator[IO]:
     _remove_stale(folder, path.name)
     try:
         while True:
-            tmp = folder / f".{path.name}.{os.getpid()}.{secrets.token_hex(6)}.tmp"
+            tmp = folder / f".{path.name}.{os.getpid()}.{_random_tag()}.tmp"
             try:
                 fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_NOFOLLOW", 0), 0o666)
                 break
@@ -128,10 +133,26 @@ def _same_file(one: str | Path, other: str | Path) -> bool:
         return os.path.realpath(one) == os.path.realpath(other)
 
 
+def check_writable(path: str | Path, name: str = "-o") -> None:
+    """Refuse (:class:`InputError`) an output path that could not be written: a folder, a path
+    in a missing folder or in a folder without write permission."""
+    target = Path(path)
+    if str(path) == "" or target.is_dir():
+        raise InputError(f"cannot write {path} ({name}): it is a folder, not a file")
+    folder = target.absolute().parent
+    if not folder.is_dir():
+        what = "is not a folder" if folder.exists() else "does not exist"
+        raise InputError(f"cannot write {path} ({name}): the folder {folder} {what}")
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise InputError(f"cannot write {path} ({name}): the folder {folder} is not writable")
+
+
 def check_paths(inputs: dict[str, str | Path | None], outputs: dict[str, str | Path | None]) -> None:
-    """Refuse, before any computation, an output that is one of the inputs or another output
+    """Refuse, before any computation, an output that could not be written
+    (:func:`check_writable`), or that is one of the inputs or another output
     (:class:`InputError` naming both): ``inputs`` and ``outputs`` map what the command line
     calls a file (``"-o"``, ``"--checkpoint"``, ``"the surface"``) to its path, or ``None``.
+    The command line runs it once for every command (``hyperfan.cli.output_paths``).
 
     >>> check_paths({"the surface": "a.json"}, {"-o": "./a.json"})
     Traceback (most recent call last):
@@ -139,6 +160,7 @@ def check_paths(inputs: dict[str, str | Path | None], outputs: dict[str, str | P
     """
     given_outputs = [(name, path) for name, path in outputs.items() if path is not None]
     for index, (name, path) in enumerate(given_outputs):
+        check_writable(path, name)
         for source, input_path in inputs.items():
             if input_path is not None and _same_file(path, input_path):
                 raise InputError(f"{name} {path} is {source} {input_path}: hyperfan does not overwrite its input; choose another output")

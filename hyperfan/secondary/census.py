@@ -32,7 +32,7 @@ from ..limits import check_cones, check_surface, estimate_surface_cones
 from ..surface import library
 from ..surface.formats import from_data, read_surface, to_data
 from ..surface.triangulation import DecoratedTriangulation
-from .checkpoint import read_json
+from ..limits import read_json
 from .reverse_search import triangulation_fingerprint
 from .triangulation_cone import TriangulationWithCone
 

@@ -45,6 +45,7 @@ from typing import IO, Any
 
 from ..errors import FormatError, InputError
 from ..io.atomic import atomic_write
+from ..limits import read_json
 from ..numbers.text import json_dumps
 
 CHECKPOINT_FORMAT = "hyperfan-checkpoint/2"
@@ -55,7 +56,6 @@ __all__ = [
     "State",
     "write_state",
     "read_state",
-    "read_json",
     "stream_path_of",
     "surface_hash",
     "stream_location",
@@ -109,21 +109,6 @@ def stream_path_of(path: str | Path) -> Path:
 
 def write_state(path: str | Path, state: State) -> None:
     atomic_write(path, json_dumps(state.to_json(), separators=(",", ":")) + "\n")
-
-
-def read_json(path: str | Path, missing: str | None = None) -> Any:
-    """A JSON file's content; unreadable or malformed files are :class:`FormatError` (a missing
-    one an :class:`InputError` with the message ``missing``, if given)."""
-    from ..limits import load_json
-
-    try:
-        return load_json(Path(path).read_bytes(), str(path))
-    except FileNotFoundError:
-        if missing is None:
-            raise FormatError(f"cannot read {path}: no such file") from None
-        raise InputError(missing) from None
-    except OSError as error:
-        raise FormatError(f"cannot read {path}: {error.strerror}") from None
 
 
 def _integer(value: Any) -> bool:

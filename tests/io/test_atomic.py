@@ -38,10 +38,10 @@ def test_an_unwritable_place_is_a_format_error_naming_the_path(tmp_path):
 def test_temporary_names_are_unique_and_created_exclusively(tmp_path, monkeypatch):
     """A temporary file of the same name (another writer's) is never opened: the writer
     picks another name."""
-    import secrets
+    from hyperfan.io import atomic
 
     names = iter(["aaaaaaaaaaaa", "aaaaaaaaaaaa", "bbbbbbbbbbbb"])
-    monkeypatch.setattr(secrets, "token_hex", lambda n: next(names))
+    monkeypatch.setattr(atomic, "_random_tag", lambda: next(names))
     other = tmp_path / f".fan.json.{os.getpid()}.aaaaaaaaaaaa.tmp"
     with atomic_writer(tmp_path / "fan.json") as handle:
         handle.write("mine")
