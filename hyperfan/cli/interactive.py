@@ -24,17 +24,24 @@ it: the flips the thesis' program tells you to make to cross it.  Commands::
 
 A command that fails is explained and changes nothing: the session's surface is never lost.
 Ctrl-C cancels the command that runs (or the line being typed), not the session.  On a
-terminal, lines are edited and recalled (arrow keys, history) where Python has readline.
+terminal, lines are edited and recalled (arrow keys, history) where Python has readline;
+the history is kept between sessions in ``$XDG_STATE_HOME/hyperfan/history`` (by default
+``~/.local/state/hyperfan/history``; ``HYPERFAN_HISTORY=FILE`` chooses another file and
+``HYPERFAN_HISTORY=`` keeps none), like Python's own ``~/.python_history``.  ``fan`` shows
+its progress on a terminal, as ``hyperfan fan`` does.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import shlex
 import sys
+from pathlib import Path
 from typing import Callable, TextIO
 
 from ..errors import HyperfanError, InputError
+from ..io.atomic import atomic_write
 from ..numbers import format_rational
 from ..secondary.triangulation_cone import TriangulationWithCone
 from ..surface.delaunay import PerturbedWeight, flip_to_delaunay
@@ -88,8 +95,9 @@ def parse_half_edge(token: str, num_edges: int) -> int:
 class Session:
     """One interactive session; :meth:`execute` runs one command line."""
 
-    def __init__(self, surface: DecoratedTriangulation, out: TextIO = sys.stdout, fan=None):
+    def __init__(self, surface: DecoratedTriangulation, out: TextIO = sys.stdout, fan=None, phases=None):
         self.current = surface
+        self.phases = phases  # the command line's Phases: progress of 'fan' on a terminal
         self.steps: list[tuple[str, DecoratedTriangulation]] = []  # (what was done, the surface before it)
         self.out = out
         self.fan = fan  # FanSection, to name cones
@@ -288,7 +296,11 @@ class Session:
         from ..plot.fan_geometry import FanSection
         from ..secondary.traversal import secondary_fan
 
-        self.fan = FanSection(secondary_fan(self.current))
+        if self.phases is None:
+            self.fan = FanSection(secondary_fan(self.current))
+        else:
+            with self.phases.phase("traversal", "cones", open_ended=True) as progress:
+                self.fan = FanSection(secondary_fan(self.current, progress=progress))
         self.say(f"the fan has {len(self.fan.cones)} maximal cones, f-vector {' '.join(map(str, self.fan.f_vector))}")
         name = self.cone_name()
         self.say(f"the current cone is {name}" if name else "the current cone is not a maximal cone of the fan")
@@ -348,6 +360,43 @@ class LineReader:
         return line if line else None
 
 
+HISTORY_LINES = 1000  # kept between sessions
+
+
+def history_file() -> Path | None:
+    """Where the line history is kept between sessions (see the module docstring), or None."""
+    chosen = os.environ.get("HYPERFAN_HISTORY")
+    if chosen is not None:
+        return Path(chosen) if chosen else None
+    state = os.environ.get("XDG_STATE_HOME") or str(Path.home() / ".local" / "state")
+    return Path(state) / "hyperfan" / "history"
+
+
+def load_history(readline, path: Path | None) -> None:
+    """Recall the lines of earlier sessions (a missing or unreadable file recalls none)."""
+    if readline is None or path is None:
+        return
+    try:
+        readline.read_history_file(str(path))
+    except OSError:
+        pass
+
+
+def save_history(readline, path: Path | None) -> None:
+    """Keep the last :data:`HISTORY_LINES` lines for the next session, through the one atomic
+    writer; a place that cannot be written keeps nothing and says nothing (the session's work
+    is not at stake)."""
+    if readline is None or path is None:
+        return
+    count = readline.get_current_history_length()
+    lines = [readline.get_history_item(i) for i in range(max(1, count - HISTORY_LINES + 1), count + 1)]
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        atomic_write(path, "".join(f"{line}\n" for line in lines if line))
+    except (OSError, HyperfanError):
+        pass
+
+
 def _readline():
     """The readline module, set up to complete command names; ``None`` where there is none."""
     try:
@@ -370,6 +419,16 @@ PROMPT = "hyperfan> "
 
 def run_session(session: Session, stream: TextIO) -> int:
     reader = LineReader(stream, session.out)
+    readline = sys.modules.get("readline") if reader.line_editing else None  # set up by the reader
+    history = history_file() if readline is not None else None
+    load_history(readline, history)
+    try:
+        return _converse(session, reader)
+    finally:
+        save_history(readline, history)
+
+
+def _converse(session: Session, reader: LineReader) -> int:
     session.say("hyperfan interactive: 'help' lists the commands, 'quit' leaves.")
     session.show()
     while True:
@@ -426,4 +485,4 @@ def run_interactive(args: argparse.Namespace) -> int:
         fan = FanSection(read_fan(args.fan))
         if fan.ambient_dim != surface.num_punctures:
             raise InputError(f"the fan file is for {fan.ambient_dim} punctures, the surface has {surface.num_punctures}")
-    return run_session(Session(surface, sys.stdout, fan), sys.stdin)
+    return run_session(Session(surface, sys.stdout, fan, args.phases), sys.stdin)

@@ -336,10 +336,29 @@ def test_interactive_line_editing_and_history_on_a_real_terminal(tmp_path):
     surface = tmp_path / "s.json"
     write_surface(library.thrice_punctured_sphere(), surface)
     saved = tmp_path / "after.json"
+    history = tmp_path / "state" / "history"
+    typed = [b"flip 0\r", b"undo\r", b"\x1b[A\x1b[A\r", "save {}\r".format(saved).encode(), b"quit\r"]
+    text = _session_on_a_pty(surface, typed, history)
+    assert "^[[A" not in text  # the arrow key was understood, not printed
+    assert read_surface(saved) == library.thrice_punctured_sphere().flip(0), text  # 'flip 0' recalled twice back
+    lines = history.read_text().splitlines()
+    assert lines == ["flip 0", "undo", "flip 0", f"save {saved}", "quit"]
+    # the next session recalls the last one's lines: up three times is 'flip 0'
+    again = tmp_path / "again.json"
+    text = _session_on_a_pty(surface, [b"\x1b[A\x1b[A\x1b[A\r", "save {}\r".format(again).encode(), b"quit\r"], history)
+    assert read_surface(again) == library.thrice_punctured_sphere().flip(0), text
+
+
+def _session_on_a_pty(surface: Path, typed: list[bytes], history: Path) -> str:
+    """What ``hyperfan interactive SURFACE`` shows on a pty for the keys ``typed`` (one item
+    per prompt), with its line history kept in ``history``."""
+    import os
+    import pty
+
     pid, fd = pty.fork()
     if pid == 0:  # the child: the session on the pty
-        os.execv(sys.executable, [sys.executable, "-m", "hyperfan", "interactive", str(surface)])
-    typed = [b"flip 0\r", b"undo\r", b"\x1b[A\x1b[A\r", "save {}\r".format(saved).encode(), b"quit\r"]
+        os.execve(sys.executable, [sys.executable, "-m", "hyperfan", "interactive", str(surface)],
+                  {**os.environ, "HYPERFAN_HISTORY": str(history)})
     output = b""
     try:
         for keys in typed:
@@ -351,8 +370,32 @@ def test_interactive_line_editing_and_history_on_a_real_terminal(tmp_path):
         os.close(fd)
     text = output.decode(errors="replace")
     assert os.waitstatus_to_exitcode(status) == 0, text
-    assert "^[[A" not in text  # the arrow key was understood, not printed
-    assert read_surface(saved) == library.thrice_punctured_sphere().flip(0), text  # 'flip 0' recalled twice back
+    return text
+
+
+def test_interactive_history_file_follows_the_environment(monkeypatch, tmp_path):
+    from hyperfan.cli.interactive import history_file
+
+    monkeypatch.delenv("HYPERFAN_HISTORY", raising=False)
+    monkeypatch.setenv("XDG_STATE_HOME", str(tmp_path))
+    assert history_file() == tmp_path / "hyperfan" / "history"
+    monkeypatch.setenv("HYPERFAN_HISTORY", "")
+    assert history_file() is None
+    monkeypatch.setenv("HYPERFAN_HISTORY", str(tmp_path / "h"))
+    assert history_file() == tmp_path / "h"
+
+
+def test_interactive_fan_reports_progress_through_the_command_line_s_phases():
+    """Issue 13's leftover: 'fan' in a session runs as a phase of the command line, so a
+    terminal shows its progress as for 'hyperfan fan' (the phase is timed even off a terminal)."""
+    from hyperfan.cli.progress import Phases
+
+    out = io.StringIO()
+    phases = Phases(io.StringIO(), enabled=False, tick=None)
+    session = Session(library.tetrahedron(), out, phases=phases)
+    session.execute("fan")
+    assert "the fan has 47 maximal cones" in out.getvalue()
+    assert "traversal" in phases.times
 
 
 def _read_until(fd: int, marker: bytes, timeout: float = 60.0) -> bytes:
