@@ -55,7 +55,9 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+
 from hyperfan.bench.report import cpu_model
+from hyperfan.io.atomic import atomic_write  # results replace the old ones whole, or not at all
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "benchmarks" / "results"
@@ -329,8 +331,8 @@ def main() -> None:
     out.parent.mkdir(parents=True, exist_ok=True)
     if args.merge and out.with_suffix(".json").exists():
         report = merged(json.loads(out.with_suffix(".json").read_text()), report)
-    out.with_suffix(".json").write_text(json.dumps(report, indent=2) + "\n")
-    out.with_suffix(".md").write_text(markdown(report))
+    atomic_write(out.with_suffix(".json"), json.dumps(report, indent=2) + "\n")
+    atomic_write(out.with_suffix(".md"), markdown(report))
     print(markdown(report))
 
 

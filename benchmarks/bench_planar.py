@@ -35,6 +35,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from hyperfan.io.atomic import atomic_write  # results replace the old ones whole, or not at all
+
 ROOT = Path(__file__).resolve().parents[1]
 PEERS = ROOT / "tests" / "data" / "planar"
 RESULTS = ROOT / "benchmarks" / "results"
@@ -135,8 +137,8 @@ def main() -> None:
         table.append(f"| {row['config']} | {row['points']} | {counts} | {cell('hyperfan')} | {cell('gfan')} | {cell('topcom')} | {cell('polymake')} |")
     RESULTS.mkdir(parents=True, exist_ok=True)
     meta = {"repeats": args.repeats, "python": sys.version.split()[0], "machine": platform.machine(), "date": time.strftime("%Y-%m-%d %H:%M")}
-    (RESULTS / "planar.json").write_text(json.dumps({"meta": meta, "rows": rows}, indent=1) + "\n")
-    (RESULTS / "planar.md").write_text("\n".join(table) + "\n")
+    atomic_write(RESULTS / "planar.json", json.dumps({"meta": meta, "rows": rows}, indent=1) + "\n")
+    atomic_write(RESULTS / "planar.md", "\n".join(table) + "\n")
     print("\n".join(table))
 
 

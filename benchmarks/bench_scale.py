@@ -50,6 +50,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from hyperfan.io.atomic import atomic_write  # results replace the old ones whole, or not at all
+
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "benchmarks" / "results"
 sys.path.insert(0, str(ROOT))
@@ -194,8 +196,8 @@ def main() -> int:
                 r["date"] = results["date"]
             results["surfaces"][name] = {"description": description, "runs": kept + runs}
             output.parent.mkdir(parents=True, exist_ok=True)
-            output.write_text(json.dumps(results, indent=1) + "\n")
-            output.with_suffix(".md").write_text(markdown(results))
+            atomic_write(output, json.dumps(results, indent=1) + "\n")
+            atomic_write(output.with_suffix(".md"), markdown(results))
     print(markdown(results))
     return 0
 

@@ -39,6 +39,8 @@ import time
 from datetime import datetime, timezone
 from pathlib import Path
 
+from hyperfan.io.atomic import atomic_write  # results replace the old ones whole, or not at all
+
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = {
     "tetrahedron": "examples/tetrahedron.json",
@@ -170,7 +172,7 @@ def main() -> None:
         for name, (bw, bc), (nw, nc) in times:
             lines.append(f"| {name} | {bw:.3f} s | {nw:.3f} s | {bw / nw:.2f}x | {bc:.3f} s | {nc:.3f} s | {bc / nc:.2f}x |")
     out = ROOT / "benchmarks" / "results" / "instructions.md"
-    out.write_text("\n".join(lines) + "\n")
+    atomic_write(out, "\n".join(lines) + "\n")
     print(out.read_text())
 
 

@@ -26,6 +26,7 @@ sys.path.insert(0, str(ROOT))
 
 from hyperfan.secondary.traversal import secondary_fan  # noqa: E402
 from hyperfan.surface.library import sphere  # noqa: E402
+from hyperfan.io.atomic import atomic_write
 
 # phase -> (file suffix ('~' for built-ins), function names) whose largest cumulative time is that phase.
 # Phases overlap (a cached property is charged to whichever caller computes it first).
@@ -81,7 +82,7 @@ def run(punctures: int) -> None:
     text = out.getvalue().replace(str(ROOT) + "/", "").replace(stdlib + "/", "<stdlib>/")
     results = ROOT / "benchmarks" / "results"
     results.mkdir(parents=True, exist_ok=True)
-    (results / f"profile_sphere{punctures}.txt").write_text(text)
+    atomic_write(results / f"profile_sphere{punctures}.txt", text)
     print(text)
 
 

@@ -14,6 +14,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from hyperfan.io.atomic import atomic_write  # results replace the old ones whole, or not at all
+
 ROOT = Path(__file__).resolve().parent.parent
 
 
@@ -43,7 +45,7 @@ def main() -> None:
     readme = ROOT / "README.md"
     text = replace(readme.read_text(), "fan-table", fan_table())
     text = replace(text, "backend-table", backend_table())
-    readme.write_text(text)
+    atomic_write(readme, text)
 
 
 if __name__ == "__main__":
