@@ -59,7 +59,9 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "benchmarks" / "results"
-sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT))  # this tree's hyperfan, in this process as in the commands it runs
+
+from hyperfan.io.atomic import atomic_write  # noqa: E402  (results replace the old ones whole, or not at all)
 
 GENERIC6 = "4/5 3/2 21/10 21/10 5/2 4/5 6/5 12/5 12/5 11/5 9/5 23/10"
 FANS: dict[str, list[str]] = {  # name: the hyperfan commands that make NAME.json (NAME-surface.json first)
@@ -214,8 +216,8 @@ def main() -> int:
         results["fans"][name] = run_fan(name, Path(args.cache)) | {"date": results["date"], "run_by": results["command"]}
         results["fans"] = {k: results["fans"][k] for k in FANS if k in results["fans"]}
         output.parent.mkdir(parents=True, exist_ok=True)
-        output.write_text(json.dumps(results, indent=1) + "\n")
-        output.with_suffix(".md").write_text(markdown(results))
+        atomic_write(output, json.dumps(results, indent=1) + "\n")
+        atomic_write(output.with_suffix(".md"), markdown(results))
     print(markdown(results))
     return 0
 
