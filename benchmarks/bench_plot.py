@@ -4,7 +4,8 @@ cones in at most 10 s on the project's machine).
 What it measures, for each fan and each kind of picture:
 
 - ``picture s``: the picture alone, in this process: drawing it and writing the file, from the fan
-  in memory (reading the fan file is set-up, not timed);
+  in memory (reading the fan file is set-up, not timed; the pictures of a fan share the one fan
+  object, so what the fan caches for one, such as its symmetries, later ones reuse);
 - ``command s``: the whole command a user runs, ``python3 -m hyperfan plot FAN.json -o ...``,
   as a new process: start-up, imports, reading and checking the fan file, the picture (wall
   seconds, and the peak memory of the process).
@@ -177,7 +178,8 @@ def markdown(results: dict[str, Any]) -> str:
         "",
         "Runs: " + "; ".join(sorted({f"`{e['run_by']}` on {e['date']}" for e in results["fans"].values()}))
         + f".  {results['machine']['cpus']} cores, shared machine "
-        "(load average before each picture in plot.json).  *picture*: drawing and writing it, the fan in memory; "
+        "(load average before each picture in plot.json).  *picture*: drawing and writing it, the fan in memory "
+        "(one fan object for all its pictures: what it caches for one, later ones reuse); "
         "*command*: the whole `hyperfan plot` process (start-up and reading the fan file included).  Target: 10 s "
         "for up to 10^4 maximal cones.",
         "",

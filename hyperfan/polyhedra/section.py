@@ -13,8 +13,10 @@ section of the fan is again a fan in the orthant, of dimension ``|F|``, drawn li
 surface with ``|F|`` punctures.  Everything is exact (the fast double description of
 :meth:`~.cone.Cone.in_orthant`); only the cones whose section is full-dimensional are kept.
 
-Only the cones' facet normals are read, so a fan with a lineality space ``L`` is cut the same
-way: its cones are ``{w : a . w >= 0}`` with every normal ``a`` vanishing on ``L``, and the
+The section of a cone is computed from its facet normals alone (its rays, and the lineality
+space, only serve to skip at once, by exact signs, the cones whose generators all lie strictly on
+one side of a hyperplane containing the slice), so a fan with a lineality space ``L`` is cut the
+same way: its cones are ``{w : a . w >= 0}`` with every normal ``a`` vanishing on ``L``, and the
 section is that of the fan restricted to the orthant, whose cones are pointed (no quotient by
 ``L`` is needed).  For the secondary fan of a planar point set (heights ``w``, ``L`` the affine
 functions) this loses nothing: ``L`` holds the constants, so every class of heights modulo ``L``
