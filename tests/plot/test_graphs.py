@@ -66,3 +66,48 @@ def test_orbits_are_unions_of_images(fans):
 def test_bad_graph(fans):
     with pytest.raises(ValueError, match="graph must be"):
         plot_fan(fans["sphere5"], graph="tree")
+
+
+# -- the layout of large graphs: pivot MDS (above SPRING_LIMIT nodes) -------------------------
+
+
+def test_pivot_mds_lays_a_path_on_a_line():
+    """A path's graph distances are those of points on a line, so multidimensional scaling puts
+    its nodes on a line, in order (the second coordinate vanishes up to rounding)."""
+    from hyperfan.plot.graphs import SPRING_LIMIT, pivot_mds
+
+    count = SPRING_LIMIT + 400
+    edges = [(i, i + 1) for i in range(count - 1)]
+    xs, ys = pivot_mds(count, edges)
+    steps = [b - a for a, b in zip(xs, xs[1:])]
+    assert all(s > 0 for s in steps) or all(s < 0 for s in steps)
+    assert max(abs(s) for s in steps) - min(abs(s) for s in steps) < 1e-6 * max(abs(s) for s in steps)
+    assert max(abs(y) for y in ys) < 1e-6 * (max(xs) - min(xs))
+    assert pivot_mds(count, edges) == (xs, ys)  # deterministic: the same fan, the same picture
+
+
+def test_large_graphs_keep_neighbours_close():
+    """A 30 x 30 grid (900 nodes, laid out by pivot MDS): edges are short against the distances
+    between nodes far apart in the grid, and every position is finite and in [-1, 1]^2; a second
+    component (an isolated edge) is placed too."""
+    import math
+
+    from hyperfan.plot.graphs import SPRING_LIMIT, graph_layout
+
+    side = 30
+    node = lambda i, j: i * side + j  # noqa: E731
+    edges = [(node(i, j), node(i, j + 1)) for i in range(side) for j in range(side - 1)]
+    edges += [(node(i, j), node(i + 1, j)) for i in range(side - 1) for j in range(side)]
+    edges.append((side * side, side * side + 1))  # another component
+    count = side * side + 2
+    assert count > SPRING_LIMIT
+    pos = graph_layout(count, edges)
+    assert all(math.isfinite(c) and -1 - 1e-9 <= c <= 1 + 1e-9 for p in pos for c in p)
+
+    def length(a: int, b: int) -> float:
+        return math.dist(pos[a], pos[b])
+
+    grid_edges = edges[:-1]
+    mean_edge = sum(length(a, b) for a, b in grid_edges) / len(grid_edges)
+    corners = length(node(0, 0), node(side - 1, side - 1)), length(node(0, side - 1), node(side - 1, 0))
+    assert mean_edge < min(corners) / 20  # the grid is unfolded, not crumpled
