@@ -14,10 +14,16 @@ its rays gives ``sum l_r h_r = 0`` (phi is linear there).  For every interior wa
 C and C', a relation ``R`` among the rays of F and one ray p of C and q of C' off F, with
 ``R_q > 0``, gives ``R . h <= -t``: indeed on C, ``sum_F R_r h_r = <v_C, sum_F R_r r> =
 -R_p h_p - R_q <v_C, q>``, so ``R . h = R_q (<v_C', q> - <v_C, q>)``, negative exactly when
-phi bends the right way at F.  Maximise t <= 1.  First untrusted, in floating point
-(:mod:`.float_lp`, HiGHS), the heights then made exact (rational reconstruction, an exact
-solve for the cone relations) and checked exactly; if they do not survive, exactly (cdd's
-GMP simplex over a basis of the piecewise linear functions), within a size bound.
+phi bends the right way at F.  Maximise t <= 1.
+
+How it is solved.  Planar secondary fans first try their GKZ vectors (no LP).  Otherwise,
+untrusted, in floating point (:mod:`.float_lp`, HiGHS's interior point method) on the
+propagation plan of :mod:`.pl_functions` (the cone relations replaced by one equation per
+ray that a cone determines, the wall relations by the bend at one ray per wall), the values
+at the plan's free rays fitted to the floats by least squares, extended exactly along the
+plan, and checked exactly; if the bend is not positive, the form above proposes Farkas
+multipliers, made exact and checked; if nothing survives, exactly (cdd's GMP simplex over a
+basis of the piecewise linear functions), within a size bound.
 
 * t > 0: the heights give v_C (solve ``<v_C, r> = h_r``); the certificate is the v_C and the
   polyhedron ``conv(v_C) + S^dual``.

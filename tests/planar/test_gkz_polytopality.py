@@ -13,10 +13,11 @@ from hyperfan.errors import CertificateError
 from hyperfan.planar.fan import secondary_fan
 from hyperfan.planar.points import PointConfiguration
 from hyperfan.polyhedra.polytopal import check_certificate, polytopality
+from optional_packages import require_module
 
 CONFIGURATIONS = {
     "hexagon": [(2, 0), (1, 2), (-1, 2), (-2, 0), (-1, -2), (1, -2)],
-    "grid 3x2 with an interior-free point": [(0, 0), (1, 0), (2, 0), (0, 1), (1, 1), (2, 1)],
+    "grid 3x2": [(0, 0), (1, 0), (2, 0), (0, 1), (1, 1), (2, 1)],
     "pentagon with a point inside": [(0, 0), (4, 0), (5, 3), (2, 5), (-1, 3), (2, 2)],
 }
 
@@ -41,6 +42,7 @@ def test_the_gkz_certificate_passes_the_checker_and_a_tampered_one_fails(name):
 
 
 def test_the_gkz_route_agrees_with_the_lp():
+    require_module("highspy", "pip install 'hyperfan[lp]'")
     fan = secondary_fan(PointConfiguration(CONFIGURATIONS["hexagon"]))
     for method in ("exact", "float"):
         other = polytopality(fan, method=method)

@@ -17,6 +17,7 @@ from hyperfan.polyhedra.examples import mother_of_all_examples as mother
 from hyperfan.secondary.traversal import secondary_fan
 from hyperfan.surface import library
 from hyperfan.surface.library import random_surface
+from optional_packages import require_module
 
 
 def plan_of(fan):
@@ -64,6 +65,7 @@ def test_the_plan_has_the_dimension_of_the_piecewise_linear_functions_and_extend
 
 
 def test_the_lengths_1_fans_go_through_the_conflicts_of_the_sparse_path():
+    require_module("highspy", "pip install 'hyperfan[lp]'")
     assert not SPHERE5.is_simplicial and len(plan_of(SPHERE5).solved) == 2 and len(plan_of(TORUS3).solved) == 1
     result = polytopal.polytopality(SPHERE5)
     assert result.polytopal and "propagation plan" in result.method
