@@ -232,6 +232,35 @@ def write_results(output: Path, args: argparse.Namespace, results: list) -> None
                                   "polymake_timeout": args.polymake_timeout, "exact_timeout": args.exact_timeout,
                                   "baseline": str(args.baseline) if args.baseline else None, "baseline_timeout": args.baseline_timeout,
                                   "memory_limit_gib": args.memory_limit, "results": results}, indent=1) + "\n")
+    output.with_suffix(".md").write_text(markdown_table(results))
+
+
+def _cell(entry: dict | None) -> str:
+    if entry is None:
+        return ""
+    if entry.get("seconds") is not None:
+        return f"{entry['seconds']:.1f} s"
+    if "at_least" in entry:
+        return f"did not finish in {entry['at_least']:.0f} s"
+    error = " ".join(entry.get("error", []))
+    reason = "memory limit" if "MemoryError" in error or "bad_alloc" in error else ("refused (exit 2)" if entry.get("exit") == 2 else f"exit {entry.get('exit')}")
+    return f"failed after {entry['failed_after']:.0f} s ({reason})"
+
+
+def markdown_table(results: list) -> str:
+    """The rows as the Markdown table of ``docs/polyhedra.md``."""
+    lines = ["| fan | cones | rays | not simplicial | verify | polytopal (new) | peak | --check | previous: exact LP | ratio | previous: baseline tree | ratio | polymake check_fan | polymake (PSEUDO_)REGULAR |",
+             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
+    for row in results:
+        regular = row.get("polymake_PSEUDO_REGULAR", row.get("polymake_REGULAR"))
+        peak = row["hyperfan_polytopal"].get("peak_mib")
+        lines.append(" | ".join([
+            f"| {row['fan']}", str(row["maximal_cones"]), str(row["rays"]), str(row.get("non_simplicial", "")),
+            _cell(row["hyperfan_verify"]), _cell(row["hyperfan_polytopal"]), f"{peak:.0f} MiB" if peak else "",
+            _cell(row["hyperfan_polytopal_check"]), _cell(row["previous_exact_lp"]), row.get("ratio_previous_over_new", ""),
+            _cell(row.get("baseline_polytopal")), row.get("ratio_baseline_over_new", ""), _cell(row["polymake_check_fan"]), _cell(regular),
+        ]) + " |")
+    return "\n".join(lines) + "\n"
 
 
 if __name__ == "__main__":
