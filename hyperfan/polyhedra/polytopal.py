@@ -295,7 +295,7 @@ def _wall_triples(fan: Fan) -> list[tuple[int, int, int]]:
 
 
 SCALES = (2**30, 2**40, 2**52)  # common denominators of the free values tried, in the scaled variables
-VALUE_BYTES = 16  # memory of the exact extension per value and bit of the rays' size times the dimension, measured generously
+VALUE_BITS = 3  # the exact extension's values have about this many times d times the rays' bits (measured: 2.5 on the generic six-punctured sphere)
 
 
 def _proposed_by_plan(fan: Fan, hull: Cone, report: Report, step: ProgressCallback) -> tuple[Optional[Polytopality], Optional[float]]:
@@ -316,7 +316,7 @@ def _proposed_by_plan(fan: Fan, hull: Cone, report: Report, step: ProgressCallba
         return None, bend
     fitted = float_lp.fit_to_plan(fan.rays, scales, plan, floats)
     bits = max((abs(x).bit_length() for r in fan.rays for x in r), default=1)
-    _fits("the exact extension of the heights", VALUE_BYTES * (len(fan.rays) + len(fan) * d) * (1 + len(plan.solved)) * (bits * d + 64))
+    _fits("the exact extension of the heights", 2 * (len(fan.rays) + len(fan) * d) * (1 + len(plan.solved)) * (VALUE_BITS * d * bits / 8 + 64))
     step(2, POLYTOPALITY_STEPS)
     for scale in SCALES:
         extended = pl_functions.extend(fan.rays, plan, [Fraction(round(f * scale), scale) * m for f, m in zip(fitted, (scales[r] for r in plan.free))])
