@@ -81,12 +81,12 @@ def _limit_memory() -> None:
     resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT[0], MEMORY_LIMIT[0]))
 
 
-def timed(command: list[str], timeout: float, env: dict | None = None) -> tuple[float, int | None, str, str, float]:
+def timed(command: list[str], timeout: float, env: dict | None = None, cwd: Path = ROOT) -> tuple[float, int | None, str, str, float]:
     """Wall seconds, exit status (None on timeout), output, errors and peak memory (MiB, from
     ``wait4``, as ``/usr/bin/time -v`` reports it) of one process."""
     started = time.perf_counter()
     with tempfile.TemporaryFile("w+") as out, tempfile.TemporaryFile("w+") as err:
-        process = subprocess.Popen(command, stdout=out, stderr=err, text=True, cwd=ROOT, preexec_fn=_limit_memory,
+        process = subprocess.Popen(command, stdout=out, stderr=err, text=True, cwd=cwd, preexec_fn=_limit_memory,
                                    env=None if env is None else {**os.environ, **env})
         while True:
             pid, status, usage = os.wait4(process.pid, os.WNOHANG)
@@ -103,12 +103,12 @@ def timed(command: list[str], timeout: float, env: dict | None = None) -> tuple[
         return seconds, os.waitstatus_to_exitcode(status), out.read(), err.read(), usage.ru_maxrss / 1024
 
 
-def median_of(command: list[str], repeats: int, timeout: float, failing: int = 2, env: dict | None = None) -> dict:
+def median_of(command: list[str], repeats: int, timeout: float, failing: int = 2, env: dict | None = None, cwd: Path = ROOT) -> dict:
     """Median wall time of ``repeats`` runs; a timeout or a failure (exit status ``failing``
     or more, e.g. polymake's std::bad_alloc) is recorded once and not repeated."""
     times, status, out, memory = [], None, "", 0.0
     for _ in range(repeats):
-        seconds, status, out, err, peak = timed(command, timeout, env)
+        seconds, status, out, err, peak = timed(command, timeout, env, cwd)
         memory = max(memory, peak)
         if status is None:
             return {"seconds": None, "at_least": timeout, "runs": 1}
@@ -197,7 +197,9 @@ def main() -> None:
             row["previous_exact_lp"] = median_of([sys.executable, "-c", EXACT.format(path=str(path))], 1, args.exact_timeout, failing=1)
             new = row["hyperfan_polytopal"]["seconds"]
             if args.baseline:
-                row["baseline_polytopal"] = median_of([*hyperfan, "polytopal", str(path)], 1, args.baseline_timeout, env={"PYTHONPATH": str(args.baseline)})
+                # in the baseline tree: ``python -m`` puts the working directory first on the path
+                row["baseline_polytopal"] = median_of([*hyperfan, "polytopal", str(path)], 1, args.baseline_timeout,
+                                                      env={"PYTHONPATH": str(args.baseline)}, cwd=args.baseline.resolve())
             for previous_key, ratio_key in (("previous_exact_lp", "ratio_previous_over_new"), ("baseline_polytopal", "ratio_baseline_over_new")):
                 previous = row.get(previous_key)
                 if previous is None or not new:
