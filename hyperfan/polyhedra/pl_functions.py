@@ -23,6 +23,9 @@ modulo the prime is trusted: a wrong guess (a rank that drops modulo the prime) 
 Cost: one d x d solve per cone, and per ray of the cone one scalar product (times the number
 of solved parameters plus one): linear in the fan, where the dense elimination of the
 relations (about n^3 for n rays) or a sparse one in the natural order (fill-in) are not.
+NumPy (which the extra ``lp`` brings with highspy; this module is used on that route only)
+is imported inside the functions, so that the core stays importable without it.
+
 Written by hand: FLINT has no sparse exact solver, and what the fan gives for free (an order
 in which each step is a small solve) is what a general sparse solver would have to find.
 """

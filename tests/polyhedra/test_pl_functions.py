@@ -20,6 +20,11 @@ from hyperfan.surface.library import random_surface
 from optional_packages import require_module
 
 
+@pytest.fixture(autouse=True)
+def _numpy():
+    require_module("numpy", "pip install 'hyperfan[lp]'")  # the plan's modular pass; highspy brings it
+
+
 def plan_of(fan):
     return pl_functions.propagation_plan(fan.rays, fan.cone_rays, polytopal._complement_basis(fan, fan.convex_hull()))
 
