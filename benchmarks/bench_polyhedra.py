@@ -43,6 +43,7 @@ import argparse
 import json
 import os
 import platform
+import re
 import statistics
 import subprocess
 import sys
@@ -237,6 +238,10 @@ def write_results(output: Path, args: argparse.Namespace, results: list) -> None
     output.with_suffix(".md").write_text(markdown_table(results))
 
 
+def _short(ratio: str) -> str:
+    return "" if ratio.startswith("previous failed") else ratio.split(" (did not finish")[0]
+
+
 def _cell(entry: dict | None) -> str:
     if entry is None:
         return ""
@@ -245,12 +250,16 @@ def _cell(entry: dict | None) -> str:
     if "at_least" in entry:
         return f"did not finish in {entry['at_least']:.0f} s"
     error = " ".join(entry.get("error", []))
-    reason = "memory limit" if "MemoryError" in error or "bad_alloc" in error else ("refused (exit 2)" if entry.get("exit") == 2 else f"exit {entry.get('exit')}")
+    need = re.search(r"would need about ([0-9.]+ GiB)", error)
+    if need:
+        return f"refused before starting: would need {need.group(1)}"
+    reason = "out of memory under the limit" if "MemoryError" in error or "bad_alloc" in error else ("refused (exit 2)" if entry.get("exit") == 2 else f"exit {entry.get('exit')}")
     return f"failed after {entry['failed_after']:.0f} s ({reason})"
 
 
 def markdown_table(results: list) -> str:
     """The rows as the Markdown table of ``docs/polyhedra.md``."""
+    results = [{**row, **{key: _short(row[key]) for key in row if key.startswith("ratio_")}} for row in results]
     lines = ["| fan | cones | rays | not simplicial | verify | polytopal (new) | peak | --check | previous: exact LP | ratio | previous: baseline tree | ratio | polymake check_fan | polymake (PSEUDO_)REGULAR |",
              "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for row in results:
