@@ -5,11 +5,10 @@ from __future__ import annotations
 import argparse
 
 from ..errors import FormatError
-from ..io import atomic_write, read_fan
+from ..io import atomic_write, read_fan, verify_file
 from ..numbers.text import json_dumps
 from ..secondary.checkpoint import read_json
 from ..polyhedra.polytopal import check_certificate, polytopality
-from ..polyhedra.verify import verify
 from .progress import add_quiet_argument
 
 
@@ -43,11 +42,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run_verify(args: argparse.Namespace) -> int:
-    with args.phases.phase("reading"):
-        fan = read_fan(args.fan)
-    support = fan.support if args.support is None else args.support
-    with args.phases.phase("verify", "checks") as progress:
-        report = verify(fan, support=None if support == "none" else support, progress=progress)
+    # one cone at a time for hyperfan's files (the whole fan is read only to diagnose one
+    # that is not valid, and for the other formats)
+    with args.phases.phase("verify", "cones") as progress:
+        report = verify_file(args.fan, support=args.support, progress=progress)
     if args.json:
         print(json_dumps(report.to_data(), indent=1))
     else:

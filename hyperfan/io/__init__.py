@@ -38,7 +38,7 @@ from ..errors import FormatError, InputError, InternalError
 from ..limits import check_digits, load_json
 from ..numbers.text import json_dumps
 
-__all__ = ["FORMATS", "read_fan", "parse_fan", "write_fan", "to_text", "atomic_write"]
+__all__ = ["FORMATS", "read_fan", "parse_fan", "write_fan", "to_text", "atomic_write", "verify_file"]
 
 FORMATS = ("hyperfan", "jsonl", "orbits", "polymake", "gfan")
 
@@ -83,6 +83,76 @@ def read_fan(path: str | Path) -> Any:
     except UnicodeDecodeError:
         raise FormatError(f"{path}: not a text file") from None
     return parse_fan(text, str(path))
+
+
+def verify_file(path: str | Path, support: Any = None, progress: Any = None) -> Any:
+    """:func:`~hyperfan.polyhedra.verify.verify` of the fan in ``path`` against ``support``
+    (the file's own when ``None``; ``"none"``: the fan axioms only), the same report.
+
+    A ``hyperfan-fan/1`` file or a stream is first checked one cone at a time
+    (:func:`~hyperfan.polyhedra.verify.verify_stream`, memory proportional to the facets
+    not matched yet, not to the cones), with ``progress(cones done, cones)``; only a file that
+    this does not find valid is read whole (:func:`read_fan`) and verified in memory, which
+    names every violation (or the problem with the file, as :func:`read_fan` does)."""
+    from ..polyhedra.verify import verify, verify_stream
+
+    try:
+        cones, rays, dim, claimed, lineality, total = _cones_of(path, support)
+        report = verify_stream(cones, rays, dim, claimed, lineality, progress=progress, total=total)
+    except (ValueError, KeyError, TypeError, IndexError, AttributeError, RecursionError, OSError, InputError, InternalError):
+        report = None  # FormatError is an InputError: read_fan says what it is
+    if report is not None:
+        return report
+    fan = read_fan(path)
+    claimed = fan.support if support is None else support
+    return verify(fan, support=None if claimed == "none" else claimed)
+
+
+def _cones_of(path: str | Path, support: Any) -> tuple[Any, ...]:
+    """The arguments of :func:`~hyperfan.polyhedra.verify.verify_stream` for the fan in a
+    ``hyperfan-fan/1`` file or a stream (``ValueError`` for other files)."""
+    from .stream import STREAM_FORMAT, read_stream
+
+    with Path(path).open(encoding="utf-8") as handle:
+        first = handle.readline()
+    if STREAM_FORMAT in first:
+        head, records = read_stream(path)
+        rays: list[tuple[int, ...]] = []
+        index: dict[tuple[int, ...], int] = {}
+
+        def stream_cones() -> Any:
+            for record in records:
+                for r in record.rays:
+                    if r not in index:
+                        index[r] = len(rays)
+                        rays.append(r)
+                ids = [index[r] for r in record.rays]
+                yield ids, [(normal, [ids[j] for j in local]) for normal, local, *_ in record.facets]
+
+        return stream_cones(), rays, head["ambient_dim"], "orthant" if support is None else support, (), 0
+    from .fan_json import cones_of_file
+
+    head, cones = cones_of_file(path)
+    dim = head["ambient_dim"]
+    if not isinstance(dim, int) or isinstance(dim, bool) or dim < 0:
+        raise ValueError("ambient_dim")
+    file_rays = [tuple(r) for r in head["rays"]]
+    if not all(len(r) == dim and all(type(x) is int for x in r) for r in file_rays):
+        raise ValueError("rays that are not integer vectors")
+    lineality = [tuple(v) for v in head.get("lineality", [])]
+    if not all(len(v) == dim and all(type(x) is int for x in v) for v in lineality):
+        raise ValueError("lineality")
+    claimed = head.get("support") if support is None else support
+    if claimed is None or claimed == "none" or not isinstance(claimed, str):
+        raise ValueError("a support verify_stream does not take")
+
+    def file_cones() -> Any:
+        for ids, recorded in cones:
+            if not all(type(i) is int and 0 <= i < len(file_rays) for i in ids):
+                raise ValueError("a ray index out of range")
+            yield ids, recorded
+    total = len(head["maximal_cones"]) if isinstance(head.get("maximal_cones"), list) else 0
+    return file_cones(), file_rays, dim, claimed, lineality, total
 
 
 def _plain_fan_of_stream(path: str | Path) -> Any:

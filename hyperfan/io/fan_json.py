@@ -19,7 +19,10 @@ file with only the common keys is a plain :class:`~hyperfan.polyhedra.fan.Fan`.
 
 from __future__ import annotations
 
-from typing import Any
+import json
+import re
+from pathlib import Path
+from typing import IO, Any, Iterator
 
 from .. import __version__
 from ..errors import FormatError
@@ -31,7 +34,7 @@ from ..progress import ProgressCallback, every
 
 FORMAT = "hyperfan-fan/1"
 
-__all__ = ["FORMAT", "fan_to_data", "fan_from_data", "support_to_data", "support_from_data"]
+__all__ = ["FORMAT", "fan_to_data", "fan_from_data", "support_to_data", "support_from_data", "cones_of_file"]
 
 
 # -- writing ---------------------------------------------------------------------------------
@@ -239,3 +242,126 @@ def _planar_fan(data: dict[str, Any]) -> Fan:
         cone = Cone([rays[i] for i in ray_ids], config.lineality, [f.normal for f in facets], n)
         cones.append(FanCone(cone, ray_ids, facets, Triangulation(config, c["triangulation"], check=False)))
     return PlanarFan(config, rays, [quotient_ray(config, r) for r in rays], cones)
+
+
+# -- reading one cone at a time (verify at scale) -----------------------------------------------
+
+
+class _Pieces:
+    """One JSON document read from a file a piece at a time: values are decoded by the
+    standard library's decoder (``raw_decode``) from a buffer that holds the rest of the
+    current value only.  Written here because the standard library decodes a document whole,
+    and a fan file of 10^5 cones decodes to a few GiB of Python objects; the only structure
+    read by hand is the top-level object and one array in it (``{``, keys, ``:``, ``,``,
+    ``[``, ``]``, ``}``).  Any irregularity raises ``ValueError`` (malformed JSON, and what
+    the standard decoder raises)."""
+
+    PIECE = 1 << 20
+    SPACE = re.compile(r"[ \t\n\r]*")
+
+    def __init__(self, handle: IO[str]):
+        self.handle, self.text, self.at, self.done = handle, "", 0, False
+        self.decoder = json.JSONDecoder()
+
+    def _more(self) -> bool:
+        if self.done:
+            return False
+        piece = self.handle.read(max(self.PIECE, len(self.text) - self.at))
+        if not piece:
+            self.done = True
+            return False
+        self.text, self.at = self.text[self.at :] + piece, 0
+        return True
+
+    def peek(self) -> str:
+        """The next character that is not white space ('' at the end)."""
+        while True:
+            self.at = self.SPACE.match(self.text, self.at).end()
+            if self.at < len(self.text):
+                return self.text[self.at]
+            if not self._more():
+                return ""
+
+    def take(self, char: str) -> None:
+        if self.peek() != char:
+            raise ValueError(f"expected {char!r}")
+        self.at += 1
+
+    def value(self) -> Any:
+        self.peek()
+        while True:
+            try:
+                value, end = self.decoder.raw_decode(self.text, self.at)
+            except json.JSONDecodeError:
+                if not self._more():
+                    raise
+                continue
+            if end < len(self.text) or not self._more():  # a number may go on in the next piece
+                self.at = end
+                return value
+
+    def separated(self, close: str) -> Iterator[None]:
+        """Once per element of the open array or object, up to ``close``."""
+        if self.peek() == close:
+            self.at += 1
+            return
+        while True:
+            yield
+            following = self.peek()
+            self.at += 1
+            if following == close:
+                return
+            if following != ",":
+                raise ValueError(f"expected ',' or {close!r}")
+
+
+def cones_of_file(path: str | Path) -> tuple[dict[str, Any], Iterator[tuple[list[int], Any]]]:
+    """A ``hyperfan-fan/1`` file's keys other than the per-cone records, and an iterator over
+    its maximal cones, one at a time: per cone the indices of its rays into ``rays`` and the
+    facets it records (``(normal, ray indices)``, ``None`` for a plain fan), the cones of
+    :func:`fan_from_data` (``cones`` for a surface or planar fan, else ``maximal_cones``).
+    Memory: the keys before ``cones`` (the rays, the index lists) and one cone record.
+    ``ValueError`` (or ``KeyError``, ``TypeError``) for anything irregular: the caller then
+    reads the file whole (:func:`hyperfan.io.read_fan`), which says what is wrong."""
+    handle = Path(path).open(encoding="utf-8")
+    pieces = _Pieces(handle)
+    head: dict[str, Any] = {}
+    members = pieces.separated("}")
+    try:
+        pieces.take("{")
+        for _ in members:
+            key = pieces.value()
+            pieces.take(":")
+            if key == "cones" and isinstance(head.get("rays"), list) and (head.get("surface") is not None or head.get("kind") == "planar"):
+                break
+            if key in head or not isinstance(key, str):
+                raise ValueError(f"the key {key!r} twice")
+            head[key] = pieces.value()
+        else:
+            handle.close()
+            if head.get("format") != FORMAT or isinstance(head.get("cones"), list) and (head.get("surface") is not None or head.get("kind") == "planar"):
+                raise ValueError("not a fan file read here")
+            return head, ((c, None) for c in index_lists(head["maximal_cones"], "maximal_cones", str(path)))
+    except BaseException:
+        handle.close()
+        raise
+    if head.get("format") != FORMAT:
+        handle.close()
+        raise ValueError("not a hyperfan-fan/1 file")
+
+    def records() -> Iterator[tuple[list[int], Any]]:
+        with handle:
+            pieces.take("[")
+            for _ in pieces.separated("]"):
+                cone = pieces.value()
+                yield cone["rays"], [(f["normal"], f["rays"]) for f in cone["facets"]]
+            for _ in members:  # the keys after the cones may not change what the cones mean
+                key = pieces.value()
+                pieces.take(":")
+                if key in head or key in ("surface", "kind", "lineality", "support", "rays", "ambient_dim"):
+                    raise ValueError(f"the key {key!r} after the cones")
+                pieces.value()
+            if pieces.peek():
+                raise ValueError("text after the fan")
+
+    return head, records()

@@ -152,7 +152,7 @@ def _record(data: dict[str, Any], dim: int, where: str) -> ConeRecord:
     with their keys); what the numbers mean, ``verify`` judges."""
     rays = data.get("rays")
     if not isinstance(rays, list) or not all(
-        isinstance(r, list) and len(r) == dim and all(isinstance(x, int) and not isinstance(x, bool) for x in r) for r in rays
+        type(r) is list and len(r) == dim and all(type(x) is int for x in r) for r in rays  # not bool, a subclass
     ):
         raise FormatError(f"{where}: \"rays\" must be a list of integer vectors of length {dim}")
     try:

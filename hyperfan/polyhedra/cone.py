@@ -132,12 +132,22 @@ class Cone:
         everything = (1 << len(normals)) - 1
         if not normals or everything in masks:
             return None
-        extreme = [
-            r for i, r in enumerate(distinct)
-            if not any(j != i and masks[j] & masks[i] == masks[i] for j in range(len(distinct)))
-        ]
-        cone = cls(extreme, (), normals, ambient_dim)
+        on = [0] * len(normals)  # the zero sets transposed: per normal, the rays on it
+        for i, mask in enumerate(masks):
+            for t in bit_indices(mask):
+                on[t] |= 1 << i
+        kept = []
+        for i, mask in enumerate(masks):
+            common = (1 << len(distinct)) - 1  # the rays on every facet through distinct[i]
+            for t in bit_indices(mask):
+                common &= on[t]
+            if common == 1 << i:
+                kept.append(i)
+        cone = cls([distinct[i] for i in kept], (), normals, ambient_dim)
         cone.__dict__["dim"] = ambient_dim
+        if len(kept) < len(distinct):  # over the kept rays (in the same order)
+            on = [sum(1 << position for position, i in enumerate(kept) if row >> i & 1) for row in on]
+        cone._candidate_masks = tuple(on)  # no scalar product is computed again for the facets
         return cone
 
     @classmethod

@@ -93,7 +93,7 @@ from .fan import Fan
 
 IntVector = tuple[int, ...]
 
-__all__ = ["Violation", "Report", "verify", "support_cone", "KINDS"]
+__all__ = ["Violation", "Report", "verify", "verify_stream", "support_cone", "KINDS"]
 
 DUPLICATE = "duplicated cone"
 OVERLAP = "overlapping cones"
@@ -103,7 +103,8 @@ GAP = "gap"
 OUTSIDE = "outside the support"
 LINEALITY = "lineality"
 UNMATCHED = "more unmatched facets"
-KINDS = (DUPLICATE, OVERLAP, IMPROPER, NOT_MAXIMAL, GAP, OUTSIDE, LINEALITY, UNMATCHED)
+FACETS = "wrong facets"
+KINDS = (DUPLICATE, OVERLAP, IMPROPER, NOT_MAXIMAL, GAP, OUTSIDE, LINEALITY, UNMATCHED, FACETS)
 DIAGNOSED = 100 # unmatched facets diagnosed in detail (each costs a scan of all cones)
 
 
@@ -210,13 +211,136 @@ class _Locator:
         return found
 
 
+# -- the pieces both verifiers share: facets from the rays, the support, the facet dictionary --
+
+Keyed = list[tuple[IntVector, tuple[int, ...]]]  # a cone's facets: (inner normal, sorted global ray indices)
+
+
+def exact_facets(rays: Sequence[IntVector], lineality: Sequence[IntVector], ambient_dim: int, ids: Sequence[int]) -> tuple[Cone, Keyed]:
+    """The cone of ``rays`` (and ``lineality``) and its facets, computed from the rays alone
+    (:meth:`Cone.from_rays`: the compiled double description for pointed full-dimensional
+    cones, cdd otherwise), each as ``(inner normal, key)`` with the key the sorted global indices
+    of its rays (``ids[i]`` that of ``rays[i]``).  Nothing a file or a traversal recorded is used."""
+    cone = Cone.from_rays(rays, lineality, ambient_dim=ambient_dim)
+    index = dict(zip(rays, ids))
+    local = [index.get(r, -1) for r in cone.rays]
+    return cone, [(normal, tuple(sorted(local[i] for i in incident))) for normal, incident in zip(cone.facets, cone.facet_incidences)]
+
+
+def facet_difference(facets: Keyed, recorded: Sequence[tuple[IntVector, Sequence[int]]], cone: Cone, ids: Sequence[int]) -> Optional[tuple[str, Optional[IntVector]]]:
+    """``None`` if the ``recorded`` facets (normal, global ray indices) are exactly ``facets``
+    (:func:`exact_facets` of ``cone``); else what differs, and a witness: a ray of the cone on
+    the wrong side of a recorded normal, or a point inside a facet that is not recorded."""
+    claimed = [(tuple(normal), tuple(sorted(key))) for normal, key in recorded]
+    if len(claimed) == len(facets) and set(claimed) == set(facets):
+        return None
+    wrong = [f for f in dict.fromkeys(claimed) if f not in set(facets)]
+    missing = [f for f in facets if f not in set(claimed)]
+    parts, point = [], None
+    for normal, key in wrong:
+        negative = next((r for r in cone.rays if dot(normal, r) < 0), None) if len(normal) == cone.ambient_dim else None
+        if negative is not None:
+            parts.append(f"the recorded normal {list(normal)} (rays {list(key)}) is negative at the ray {list(negative)}")
+            point = point or negative
+        else:
+            parts.append(f"the recorded normal {list(normal)} with rays {list(key)} is not a facet of it")
+    position = {g: i for i, g in enumerate(ids)}
+    for normal, key in missing:
+        parts.append(f"its facet with normal {list(normal)} on the rays {list(key)} is not recorded")
+        if point is None and all(g in position for g in key):
+            point = tuple(map(sum, zip(*(cone.rays[position[g]] for g in key)))) if key else None
+    if not parts:
+        parts.append("a facet is recorded twice")
+    return "; ".join(parts), point
+
+
+class _Support:
+    """Tests of the support S on rays, each ray once: whether it lies in S, and the bit mask of
+    the facets of S vanishing on it (a facet of a cone lies in a facet hyperplane of S iff the
+    masks of its rays meet)."""
+
+    def __init__(self, cone: Cone):
+        self.cone = cone
+        self.everything = (1 << len(cone.facets)) - 1
+        self.known: dict[IntVector, tuple[bool, int]] = {}
+
+    def _test(self, r: IntVector) -> tuple[bool, int]:
+        found = self.known.get(r)
+        if found is None:
+            mask = sum(1 << i for i, s in enumerate(self.cone.facets) if not dot(s, r))
+            found = self.known[r] = (self.cone.contains(r), mask)
+        return found
+
+    def contains(self, r: IntVector) -> bool:
+        return self._test(r)[0]
+
+    def in_boundary(self, rays: Iterable[IntVector]) -> bool:
+        mask = self.everything
+        for r in rays:
+            mask &= self._test(r)[1]
+        return bool(mask)
+
+
+class _Facets:
+    """The facet dictionary of condition (b), one for both verifiers.  For each facet, by its
+    key (the sorted global indices of its rays), the cones having it that are not matched yet,
+    all on one side: a cone on the other side cancels one of them.  A cone is stored as the
+    integer ``2 k + (side < 0)``, one per facet, a list only when several are left; matched
+    facets are dropped, so a stream holds only the facets still open."""
+
+    def __init__(self) -> None:
+        self.open: dict[tuple[int, ...], Any] = {}
+
+    def add(self, key: tuple[int, ...], cone: int, normal: IntVector) -> None:
+        code = 2 * cone + (next(x for x in normal if x) < 0 if any(normal) else 0)
+        entry = self.open.get(key)
+        if entry is None:
+            self.open[key] = code
+        elif type(entry) is int:
+            if (entry ^ code) & 1:
+                del self.open[key]
+            else:
+                self.open[key] = [entry, code]
+        elif (entry[0] ^ code) & 1:
+            entry.pop()
+            if len(entry) == 1:
+                self.open[key] = entry[0]
+        else:
+            entry.append(code)
+
+    def left(self) -> Iterable[tuple[tuple[int, ...], list[int]]]:
+        """The facets not matched: their keys and cones (all on one side)."""
+        for key, entry in self.open.items():
+            yield key, [entry >> 1] if type(entry) is int else [c >> 1 for c in entry]
+
+
 class _Checker:
-    def __init__(self, fan: Fan):
+    def __init__(self, fan: Fan, cones: Optional[list[Cone]] = None, facets: Optional[dict[int, Keyed]] = None):
         self.fan = fan
-        self.cones = fan.maximal_cones
+        self.cones = list(fan.maximal_cones) if cones is None else cones
+        self.facets: dict[int, Keyed] = {} if facets is None else facets  # per cone, from its rays
         self.found: list[Violation] = []
         self._seen: set[tuple[str, tuple[int, ...]]] = set()
         self.locator: Optional[_Locator] = None
+
+    def certify(self, k: int) -> None:
+        """Cone ``k`` becomes the cone of its rays with the facets computed from them; what the
+        fan recorded (the cone's facets, and its :class:`FanFacet`s when it has them) is only
+        compared: a difference is a ``wrong facets`` violation."""
+        claimed = self.cones[k]
+        index = self.fan._ray_index
+        ids = [index.get(r, -1) for r in claimed.rays]
+        exact, facets = exact_facets(claimed.rays, claimed.lineality, self.fan.ambient_dim, ids)
+        recorded = [[(normal, [ids[i] for i in incident]) for normal, incident in zip(claimed.facets, claimed.facet_incidences)]]
+        if "fan_cones" in self.fan.__dict__:
+            recorded.append([(f.normal, f.rays) for f in self.fan.fan_cones[k].facets])
+        for facet_list in recorded:
+            problem = facet_difference(facets, facet_list, exact, [index.get(r, -1) for r in exact.rays])
+            if problem is not None:
+                self.add(FACETS, (k,), problem[1], f"cone {k} {self.rays_text(k)}: the facets recorded are not those of the cone of its rays: {problem[0]}")
+                break
+        self.cones[k] = exact
+        self.facets[k] = facets
 
     def add(self, kind: str, cones: Iterable[int], point: Optional[Sequence[int]], message: str) -> None:
         cones = tuple(cones)
@@ -282,36 +406,28 @@ class _Checker:
     # -- facet matching -------------------------------------------------------------------
 
     def facet_matching(self, top: list[int], support: Cone, others: list[int]) -> None:
-        facets: dict[frozenset[int], list[tuple[int, IntVector]]] = {}
-        local_maps = {}
+        facets = _Facets()
         for k in top:
-            cone = self.cones[k]
-            local = [self.fan._ray_index[r] for r in cone.rays]
-            local_maps[k] = local
-            for normal, incident in zip(cone.facets, cone.facet_incidences):
-                facets.setdefault(frozenset(local[i] for i in incident), []).append((k, normal))
-        boundary_normals = support.facets
-        undiagnosed: list[tuple[int, frozenset[int]]] = []
+            for normal, key in self.facets[k]:
+                facets.add(key, k, normal)
+        boundary = _Support(support)
+        undiagnosed: list[tuple[int, tuple[int, ...]]] = []
         diagnosed = 0
-        for key, entries in facets.items():
-            if len(entries) == 2 and entries[0][1] == tuple(-x for x in entries[1][1]):
-                continue
+        for key, entries in facets.left():
             rays = [self.fan.rays[i] for i in key]
             if len(entries) == 1:
-                if any(all(dot(s, r) == 0 for r in rays) for s in boundary_normals):
+                if boundary.in_boundary(rays):
                     continue
+                k = entries[0]
                 if diagnosed < DIAGNOSED:
                     diagnosed += 1
-                    self.unmatched(entries[0][0], entries[0][1], key, rays, support, top)
+                    normal = next(a for a, f in self.facets[k] if f == key)
+                    self.unmatched(k, normal, key, rays, support, top)
                 else:
-                    undiagnosed.append((entries[0][0], key))
+                    undiagnosed.append((k, key))
                 continue
-            by_side: dict[IntVector, list[int]] = {}
-            for k, normal in entries:
-                by_side.setdefault(normal, []).append(k)
-            for side in by_side.values():
-                for other in side[1:]:
-                    self.pair(side[0], other)
+            for other in entries[1:]:
+                self.pair(entries[0], other)
         if undiagnosed:
             k, key = undiagnosed[0]
             z = tuple(sum(col) for col in zip(*(self.fan.rays[i] for i in key))) if key else None
@@ -321,7 +437,7 @@ class _Checker:
                 f"(after {DIAGNOSED} diagnosed above), e.g. the facet {sorted(key)} of cone {k}, through {list(z or ())}",
             )
 
-    def unmatched(self, k: int, normal: IntVector, key: frozenset[int], rays: list[IntVector], support: Cone, top: list[int]) -> None:
+    def unmatched(self, k: int, normal: IntVector, key: tuple[int, ...], rays: list[IntVector], support: Cone, top: list[int]) -> None:
         z = tuple(sum(col) for col in zip(*rays)) if rays else (0,) * self.fan.ambient_dim
         locator = self.locate(top)
         for j in locator.containing(z):
@@ -378,17 +494,14 @@ def verify(fan: Fan, support: Any = None, progress: ProgressCallback | None = No
     step = progress or no_progress
     target = support_cone(support, fan.ambient_dim)
     check = _Checker(fan)
-    cones = fan.maximal_cones
+    cones = check.cones
     active: list[int] = []
     keys: dict[tuple, int] = {}
-    known: dict[IntVector, bool] = {}  # the cones share their rays: each is tested once
+    inside = _Support(target) if target is not None else None  # the cones share their rays: each is tested once
 
-    def inside(r: IntVector) -> bool:
-        if r not in known:
-            known[r] = target.contains(r)
-        return known[r]
-
-    for k, cone in enumerate(cones):
+    for k in range(len(cones)):
+        check.certify(k)
+        cone = cones[k]
         if cone.lineality != fan.lineality:
             extra = next(v for v in cone.lineality if not Cone.from_rays([], fan.lineality, ambient_dim=fan.ambient_dim).contains(v))
             check.add(LINEALITY, (k,), extra, f"cone {k} {check.rays_text(k)} contains the line through {list(extra)}, which is not in the fan's lineality space")
@@ -397,8 +510,8 @@ def verify(fan: Fan, support: Any = None, progress: ProgressCallback | None = No
             check.add(DUPLICATE, (keys[cone.key], k), cone.relative_interior_point(), f"cones {keys[cone.key]} and {k} are the same cone {check.rays_text(k)}")
             continue
         keys[cone.key] = k
-        if target is not None:
-            outside = next((r for r in [*cone.rays, *cone.lineality, *(tuple(-x for x in v) for v in cone.lineality)] if not inside(r)), None)
+        if inside is not None:
+            outside = next((r for r in [*cone.rays, *cone.lineality, *(tuple(-x for x in v) for v in cone.lineality)] if not inside.contains(r)), None)
             if outside is not None:
                 check.add(OUTSIDE, (k,), outside, f"cone {k} {check.rays_text(k)} contains {list(outside)}, which is not in the support")
                 continue
@@ -424,12 +537,12 @@ def verify(fan: Fan, support: Any = None, progress: ProgressCallback | None = No
 
 
 def _verify_without_support(check: _Checker, active: list[int]) -> str:
-    cones = check.fan.maximal_cones
+    cones = check.cones
     dim = max(cones[k].dim for k in active)
     span = cones[active[0]].equations
     if all(cones[k].dim == dim and cones[k].equations == span for k in active):
         hull = Cone.from_rays([r for k in active for r in cones[k].rays], check.fan.lineality, ambient_dim=check.fan.ambient_dim)
-        trial = _Checker(check.fan)
+        trial = _Checker(check.fan, check.cones, check.facets)
         trial.facet_matching(active, hull, [])
         trial.generic_point(active)
         if not trial.found:
@@ -457,3 +570,70 @@ def _uncovered_point(support: Cone, cones: Sequence[Cone]) -> IntVector:
         if support.relative_interior_contains(point) and not any(c.contains(point) for c in cones):
             return _scaled(point)
     return q
+
+
+def verify_stream(
+    cones: Iterable[tuple[Sequence[int], Optional[Sequence[tuple[IntVector, Sequence[int]]]]]],
+    rays: Sequence[IntVector],
+    ambient_dim: int,
+    support: Any,
+    lineality: Sequence[IntVector] = (),
+    progress: ProgressCallback | None = None,
+    total: int = 0,
+) -> Optional[Report]:
+    """The verifier of the module docstring on a fan given one maximal cone at a time, in
+    memory proportional to its facets rather than to its cones: the report of a valid fan, or
+    ``None`` when the fan needs :func:`verify` on the whole of it to say what is wrong (or is
+    not of the kind checked here: the support ``None`` or not full-dimensional, a cone not of
+    full dimension, not pointed modulo ``lineality``, given with a ray that is not extreme or
+    by rays not primitive and orthogonal to ``lineality``).
+
+    ``cones`` yields per maximal cone the global indices of its rays into ``rays`` (which may
+    grow while the cones are read) and the facets the file recorded, ``(inner normal, global
+    ray indices)`` (``None``: nothing recorded).  Each cone's facets are computed from its
+    rays (:func:`exact_facets`) and the recorded ones must be exactly those; (a) every ray is
+    tested in the support once; (b) the facets go into the one facet dictionary
+    (:class:`_Facets`), matched ones dropped; (c) the point of the first cone is tested in
+    every other as it passes.  Held at once: the rays, the sorted ray indices of every cone
+    (for duplicates), the facets not matched yet, and one cone.
+    ``progress(cones done, total or cones done)`` as they are read."""
+    target = support_cone(support, ambient_dim)
+    if target is None or target.dim != ambient_dim:
+        return None
+    lineality = Cone.from_rays([], lineality, ambient_dim=ambient_dim).lineality
+    inside = _Support(target)
+    if not all(inside.contains(v) and inside.contains(tuple(-x for x in v)) for v in lineality):
+        return None
+    facets = _Facets()
+    seen: set[tuple[int, ...]] = set()
+    point: Optional[IntVector] = None
+    count = 0
+    for count, (ids, recorded) in enumerate(cones, start=1):
+        if progress is not None and count % 256 == 0:
+            progress(count, max(total, count))
+        k = count - 1
+        ids = list(dict.fromkeys(ids))
+        vectors = [rays[i] for i in ids]
+        cone, keyed = exact_facets(vectors, lineality, ambient_dim, ids)
+        if cone.dim != ambient_dim or cone.lineality != lineality or len(cone.rays) != len(ids) or set(cone.rays) != set(vectors):
+            return None
+        key = tuple(sorted(ids))
+        if key in seen or not all(inside.contains(r) for r in vectors):
+            return None
+        seen.add(key)
+        if recorded is not None and facet_difference(keyed, recorded, cone, ids) is not None:
+            return None
+        for normal, facet in keyed:
+            facets.add(facet, k, normal)
+        if point is None:
+            point = cone.relative_interior_point()
+        elif all(dot(a, point) >= 0 for a in cone.facets):
+            return None
+    if not count:
+        return None
+    for key, entries in facets.left():
+        if len(entries) != 1 or not inside.in_boundary(rays[i] for i in key):
+            return None
+    if progress is not None:
+        progress(count, count)
+    return Report(_describe(support, target), "facet matching", count)
