@@ -332,8 +332,8 @@ class _Checker:
         ids = [index.get(r, -1) for r in claimed.rays]
         exact, facets = exact_facets(claimed.rays, claimed.lineality, self.fan.ambient_dim, ids)
         recorded = [[(normal, [ids[i] for i in incident]) for normal, incident in zip(claimed.facets, claimed.facet_incidences)]]
-        if "fan_cones" in self.fan.__dict__:
-            recorded.append([(f.normal, f.rays) for f in self.fan.fan_cones[k].facets])
+        if "fan_cones" in self.fan.__dict__:  # what a fan file records, literally: compared first
+            recorded.insert(0, [(f.normal, f.rays) for f in self.fan.fan_cones[k].facets])
         for facet_list in recorded:
             problem = facet_difference(facets, facet_list, exact, [index.get(r, -1) for r in exact.rays])
             if problem is not None:
