@@ -57,7 +57,7 @@ def read_fan(path: str | Path) -> Any:
 
     try:
         with Path(path).open(encoding="utf-8") as handle:
-            first = handle.readline()
+            first = handle.readline(1 << 20)  # the stream's header names its format first; a JSON file is one line
     except OSError as error:
         raise FormatError(f"cannot read {path}: {error.strerror}") from None
     except UnicodeDecodeError:
@@ -114,7 +114,7 @@ def _cones_of(path: str | Path, support: Any) -> tuple[Any, ...]:
     from .stream import STREAM_FORMAT, read_stream
 
     with Path(path).open(encoding="utf-8") as handle:
-        first = handle.readline()
+        first = handle.readline(1 << 16)  # a hyperfan-fan/1 file is one line of any length
     if STREAM_FORMAT in first:
         head, records = read_stream(path)
         rays: list[tuple[int, ...]] = []
@@ -146,12 +146,15 @@ def _cones_of(path: str | Path, support: Any) -> tuple[Any, ...]:
     if claimed is None or claimed == "none" or not isinstance(claimed, str):
         raise ValueError("a support verify_stream does not take")
 
+    shared = list(range(len(file_rays)))  # one int object per ray index, not one per mention
+
     def file_cones() -> Any:
         for ids, recorded in cones:
             if not all(type(i) is int and 0 <= i < len(file_rays) for i in ids):
                 raise ValueError("a ray index out of range")
-            yield ids, recorded
-    total = len(head["maximal_cones"]) if isinstance(head.get("maximal_cones"), list) else 0
+            yield [shared[i] for i in ids], recorded
+    counted = head.get("maximal_cones")
+    total = counted if type(counted) is int else len(counted) if isinstance(counted, list) else 0
     return file_cones(), file_rays, dim, claimed, lineality, total
 
 

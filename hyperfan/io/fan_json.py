@@ -320,7 +320,8 @@ def cones_of_file(path: str | Path) -> tuple[dict[str, Any], Iterator[tuple[list
     its maximal cones, one at a time: per cone the indices of its rays into ``rays`` and the
     facets it records (``(normal, ray indices)``, ``None`` for a plain fan), the cones of
     :func:`fan_from_data` (``cones`` for a surface or planar fan, else ``maximal_cones``).
-    Memory: the keys before ``cones`` (the rays, the index lists) and one cone record.
+    Memory: the keys before ``cones`` and one cone record; a surface or planar fan's
+    ``maximal_cones`` and ``boundary_facets`` (which repeat ``cones``) are only counted.
     ``ValueError`` (or ``KeyError``, ``TypeError``) for anything irregular: the caller then
     reads the file whole (:func:`hyperfan.io.read_fan`), which says what is wrong."""
     handle = Path(path).open(encoding="utf-8")
@@ -336,6 +337,12 @@ def cones_of_file(path: str | Path) -> tuple[dict[str, Any], Iterator[tuple[list
                 break
             if key in head or not isinstance(key, str):
                 raise ValueError(f"the key {key!r} twice")
+            if key in ("maximal_cones", "boundary_facets") and (head.get("surface") is not None or head.get("kind") == "planar"):
+                # a secondary fan's cones are read from "cones": these lists are decoded (so
+                # checked) one element at a time, and only counted
+                pieces.take("[")
+                head[key] = sum(1 for _ in pieces.separated("]") if pieces.value() is not None)
+                continue
             head[key] = pieces.value()
         else:
             handle.close()

@@ -132,18 +132,28 @@ class Cone:
         everything = (1 << len(normals)) - 1
         if not normals or everything in masks:
             return None
-        on = [0] * len(normals)  # the zero sets transposed: per normal, the rays on it
+        # the zero sets transposed (per normal, the rays on it), then r_i is extreme iff the
+        # rays on every facet through r_i are r_i alone (bit loops inline: this runs per cone)
+        on = [0] * len(normals)
         for i, mask in enumerate(masks):
-            for t in bit_indices(mask):
-                on[t] |= 1 << i
+            bit = 1 << i
+            while mask:
+                low = mask & -mask
+                on[low.bit_length() - 1] |= bit
+                mask ^= low
         kept = []
+        everyone = (1 << len(distinct)) - 1
         for i, mask in enumerate(masks):
-            common = (1 << len(distinct)) - 1  # the rays on every facet through distinct[i]
-            for t in bit_indices(mask):
-                common &= on[t]
+            common = everyone
+            while mask:
+                low = mask & -mask
+                common &= on[low.bit_length() - 1]
+                mask ^= low
             if common == 1 << i:
                 kept.append(i)
-        cone = cls([distinct[i] for i in kept], (), normals, ambient_dim)
+        cone = cls.__new__(cls)  # the rays are primitive, distinct and sorted already
+        cone.ambient_dim, cone.lineality, cone._candidates = ambient_dim, (), tuple(normals)
+        cone.rays = tuple(distinct[i] for i in kept)
         cone.__dict__["dim"] = ambient_dim
         if len(kept) < len(distinct):  # over the kept rays (in the same order)
             on = [sum(1 << position for position, i in enumerate(kept) if row >> i & 1) for row in on]

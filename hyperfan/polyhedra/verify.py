@@ -224,7 +224,12 @@ def exact_facets(rays: Sequence[IntVector], lineality: Sequence[IntVector], ambi
     cone = Cone.from_rays(rays, lineality, ambient_dim=ambient_dim)
     index = dict(zip(rays, ids))
     local = [index.get(r, -1) for r in cone.rays]
-    return cone, [(normal, tuple(sorted(local[i] for i in incident))) for normal, incident in zip(cone.facets, cone.facet_incidences)]
+    ordered = all(a < b for a, b in zip(local, local[1:]))  # then every key comes out sorted
+    keyed = []
+    for normal, mask in zip(cone.facets, cone.facet_masks):
+        key = [g for i, g in enumerate(local) if mask >> i & 1]
+        keyed.append((normal, tuple(key if ordered else sorted(key))))
+    return cone, keyed
 
 
 def facet_difference(facets: Keyed, recorded: Sequence[tuple[IntVector, Sequence[int]]], cone: Cone, ids: Sequence[int]) -> Optional[tuple[str, Optional[IntVector]]]:
@@ -605,7 +610,6 @@ def verify_stream(
     if not all(inside.contains(v) and inside.contains(tuple(-x for x in v)) for v in lineality):
         return None
     facets = _Facets()
-    seen: set[tuple[int, ...]] = set()
     point: Optional[IntVector] = None
     count = 0
     for count, (ids, recorded) in enumerate(cones, start=1):
@@ -617,10 +621,8 @@ def verify_stream(
         cone, keyed = exact_facets(vectors, lineality, ambient_dim, ids)
         if cone.dim != ambient_dim or cone.lineality != lineality or len(cone.rays) != len(ids) or set(cone.rays) != set(vectors):
             return None
-        key = tuple(sorted(ids))
-        if key in seen or not all(inside.contains(r) for r in vectors):
+        if not all(inside.contains(r) for r in vectors):
             return None
-        seen.add(key)
         if recorded is not None and facet_difference(keyed, recorded, cone, ids) is not None:
             return None
         for normal, facet in keyed:

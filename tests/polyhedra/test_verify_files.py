@@ -136,7 +136,8 @@ def test_the_piecewise_reader_sees_the_document_json_sees(tetrahedron_files, tmp
         assert list(cones) == [(c["rays"], [(f["normal"], f["rays"]) for f in c["facets"]]) for c in data["cones"]]
     finally:
         _Pieces.PIECE = saved
-    assert head == {k: v for k, v in data.items() if k != "cones"}
+    counted = {"maximal_cones": len(data["maximal_cones"]), "boundary_facets": len(data["boundary_facets"])}  # repeat "cones"
+    assert head == {k: counted.get(k, v) for k, v in data.items() if k != "cones"}
 
 
 def test_a_file_cut_short_or_malformed_is_still_bad_input(tetrahedron_files, tmp_path, capsys):
