@@ -20,17 +20,24 @@ The method for pure fans: facet matching
 ========================================
 
 Let S be a convex cone of dimension d (the support), and C_1, ..., C_m cones of dimension d
-in the span of S with the fan's lineality space.  The verifier checks
+in the span of S with the fan's lineality space, each the conical hull of its rays (plus the
+lineality space).  The verifier computes the facets of every C_i from its rays (the compiled
+double description, :meth:`Cone.from_rays`); facets recorded with the cones (in a fan file,
+or by a traversal) are never used, only compared, and a difference is a violation of its
+own (``wrong facets``).  It checks
 
 (a) every C_i lies in S;
-(b) every facet F of a C_i (as a set: its rays) is a facet of exactly one other C_j, and
-    C_j lies on the other side (its inner normal at F is the opposite one), unless F lies in
-    a facet hyperplane of S, and then it is a facet of no other C_j;
-(c) one point p in the interior of C_1 lies in no other C_j;
+(b) for every facet F of a C_i (as a set: its rays) that does not lie in a facet hyperplane
+    of S, as many C_j have F as a facet with their inner normal at F on one side as on the
+    other (in a fan: one on each side); in a facet hyperplane of S, only one C_j has F;
+(c) one point p in the interior of C_1 lies in no other C_j.
 
-and no two C_i are equal.  Cost: the facets of every cone, one dictionary of facets, one
-point test per cone: linear in the number of cones (and in the number of rays for the
-boundary test).
+(b) is one dictionary of facets in which a cone on the other side of a facet cancels a cone
+already there, and a matched facet is dropped: what is left at the end are the facets in
+the boundary of S and the violations.  So the cones can come one at a time
+(:func:`verify_stream`), holding only the facets not matched yet.  Cost: the facets of every
+cone, one dictionary of facets, one point test per cone: linear in the number of cones (and
+in the number of rays for the boundary test).
 
 *Theorem.*  (a), (b), (c) hold iff the C_i are the maximal cones of a fan with support S.
 
@@ -38,19 +45,22 @@ boundary test).
 a facet F of C_i that is not in the boundary of S are covered, by a cone meeting C_i in a
 common face that contains a relative interior point of F, hence in F; so F is a facet of it,
 which lies on the other side, and there is only one such cone (two would share interior
-points).  A facet in one cone only has uncovered points just beyond it, so it lies in the
-boundary of S, i.e. in a proper face of S, i.e. in a facet hyperplane of S.  (c) holds as
-interiors are disjoint.
+points), and only one on the side of C_i for the same reason.  A facet in one cone only has
+uncovered points just beyond it, so it lies in the boundary of S, i.e. in a proper face of
+S, i.e. in a facet hyperplane of S, and two cones with it would share interior points.
+(c) holds as interiors are disjoint.
 
 If: (1) *Every generic point of S is covered exactly once.*  For x generic (in the interior
 of S, in no face of dimension d-2 of any C_i and in no intersection of two different facet
 hyperplanes) let c(x) be the number of C_i containing x.  Along a generic segment c changes
 only where the segment crosses a facet hyperplane, at a point z of the relative interior of
 some facets F, all in one hyperplane.  Each such F is interior (z is in the interior of S),
-so by (b) it is a facet of exactly two cones, one on each side: leaving one side and entering
+so by (b) as many cones have it on one side as on the other: leaving one side and entering
 the other, c does not change.  So c is constant on the generic points (they are connected,
 S being convex) and c = 1 near p by (c).  Hence the interiors are pairwise disjoint and, the
-cones being closed, they cover S; with (a) the union is S.
+cones being closed, they cover S; with (a) the union is S.  In particular no cone is listed
+twice, and the cones having a facet F are one on each side (F interior) or one (F in the
+boundary of S): cones on the same side of F would share the points just beyond it.
 
 (2) *All cones have the same lineality space.*  A generic path from the interior of C_i to
 that of C_j crosses facets F from one cone to the cone across F, which shares F; a cone and
@@ -77,6 +87,15 @@ only the first 100 facets without a neighbour are diagnosed (a scan of all cones
 it a gap, an overlap or an improper intersection?); the others are counted in one
 ``more unmatched facets`` entry.  A fan checked against the wrong support has one such
 facet per boundary facet.
+
+Two entry points, one method: :func:`verify` holds the fan (and diagnoses every violation
+with the cones at hand); :func:`verify_stream` takes the cones one at a time and holds only
+the rays and the facets not matched yet, and says "valid" or hands over to :func:`verify`
+(``hyperfan.io.verify_file`` does both).  They share the facets from the rays
+(:func:`exact_facets`), the comparison with the recorded ones (:func:`facet_difference`),
+the support's tests (:class:`_Support`) and the facet dictionary (:class:`_Facets`).  Written
+by hand rather than delegated to polymake's ``check_fan`` (a peer the tests compare with):
+the core does not depend on polymake, and a report names each violation with a witness.
 """
 
 from __future__ import annotations
@@ -319,33 +338,47 @@ class _Facets:
             yield key, [entry >> 1] if type(entry) is int else [c >> 1 for c in entry]
 
 
+def _certified(fan: Fan) -> tuple[tuple[Cone, ...], dict[int, Keyed], tuple[Violation, ...]]:
+    """Every maximal cone of ``fan`` as the cone of its rays, with the facets computed from them
+    (:func:`exact_facets`), and a ``wrong facets`` violation for each cone whose recorded facets
+    (the cone's own, and its :class:`FanFacet`s when the fan has them: what a fan file says)
+    differ.  Computed once per fan object (``polytopality`` verifies more than once)."""
+    known = fan.__dict__.get("_certified")
+    if known is not None:
+        return known
+    index = fan._ray_index
+    cones, facets, wrong = [], {}, []
+    records = fan.fan_cones if "fan_cones" in fan.__dict__ else None
+    for k, claimed in enumerate(fan.maximal_cones):
+        ids = [index.get(r, -1) for r in claimed.rays]
+        exact, keyed = exact_facets(claimed.rays, claimed.lineality, fan.ambient_dim, ids)
+        recorded = [[(normal, [ids[i] for i in incident]) for normal, incident in zip(claimed.facets, claimed.facet_incidences)]]
+        if records is not None:  # what a fan file records, literally: compared first
+            recorded.insert(0, [(f.normal, f.rays) for f in records[k].facets])
+        for facet_list in recorded:
+            problem = facet_difference(keyed, facet_list, exact, [index.get(r, -1) for r in exact.rays])
+            if problem is not None:
+                message = f"cone {k} {sorted(fan.cone_rays[k])}: the facets recorded are not those of the cone of its rays: {problem[0]}"
+                wrong.append(Violation(FACETS, (k,), problem[1], message))
+                break
+        cones.append(exact)
+        facets[k] = keyed
+    known = fan.__dict__["_certified"] = (tuple(cones), facets, tuple(wrong))
+    return known
+
+
 class _Checker:
     def __init__(self, fan: Fan, cones: Optional[list[Cone]] = None, facets: Optional[dict[int, Keyed]] = None):
+        """``cones``, ``facets``: those of :func:`_certified` (computed when not given)."""
         self.fan = fan
-        self.cones = list(fan.maximal_cones) if cones is None else cones
-        self.facets: dict[int, Keyed] = {} if facets is None else facets  # per cone, from its rays
+        if cones is None or facets is None:
+            exact, facets, _ = _certified(fan)
+            cones = list(exact)
+        self.cones = cones
+        self.facets = facets  # per cone, from its rays
         self.found: list[Violation] = []
         self._seen: set[tuple[str, tuple[int, ...]]] = set()
         self.locator: Optional[_Locator] = None
-
-    def certify(self, k: int) -> None:
-        """Cone ``k`` becomes the cone of its rays with the facets computed from them; what the
-        fan recorded (the cone's facets, and its :class:`FanFacet`s when it has them) is only
-        compared: a difference is a ``wrong facets`` violation."""
-        claimed = self.cones[k]
-        index = self.fan._ray_index
-        ids = [index.get(r, -1) for r in claimed.rays]
-        exact, facets = exact_facets(claimed.rays, claimed.lineality, self.fan.ambient_dim, ids)
-        recorded = [[(normal, [ids[i] for i in incident]) for normal, incident in zip(claimed.facets, claimed.facet_incidences)]]
-        if "fan_cones" in self.fan.__dict__:  # what a fan file records, literally: compared first
-            recorded.insert(0, [(f.normal, f.rays) for f in self.fan.fan_cones[k].facets])
-        for facet_list in recorded:
-            problem = facet_difference(facets, facet_list, exact, [index.get(r, -1) for r in exact.rays])
-            if problem is not None:
-                self.add(FACETS, (k,), problem[1], f"cone {k} {self.rays_text(k)}: the facets recorded are not those of the cone of its rays: {problem[0]}")
-                break
-        self.cones[k] = exact
-        self.facets[k] = facets
 
     def add(self, kind: str, cones: Iterable[int], point: Optional[Sequence[int]], message: str) -> None:
         cones = tuple(cones)
@@ -500,13 +533,13 @@ def verify(fan: Fan, support: Any = None, progress: ProgressCallback | None = No
     target = support_cone(support, fan.ambient_dim)
     check = _Checker(fan)
     cones = check.cones
+    for v in _certified(fan)[2]:
+        check.add(v.kind, v.cones, v.point, v.message)
     active: list[int] = []
     keys: dict[tuple, int] = {}
     inside = _Support(target) if target is not None else None  # the cones share their rays: each is tested once
 
-    for k in range(len(cones)):
-        check.certify(k)
-        cone = cones[k]
+    for k, cone in enumerate(cones):
         if cone.lineality != fan.lineality:
             extra = next(v for v in cone.lineality if not Cone.from_rays([], fan.lineality, ambient_dim=fan.ambient_dim).contains(v))
             check.add(LINEALITY, (k,), extra, f"cone {k} {check.rays_text(k)} contains the line through {list(extra)}, which is not in the fan's lineality space")
