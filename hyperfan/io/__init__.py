@@ -35,7 +35,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import FormatError, InputError, InternalError
-from ..limits import check_digits, load_json
+from ..limits import check_digits, check_dimension, load_json
 from ..numbers.text import json_dumps
 
 __all__ = ["FORMATS", "read_fan", "parse_fan", "write_fan", "to_text", "atomic_write", "verify_file"]
@@ -117,6 +117,7 @@ def _cones_of(path: str | Path, support: Any) -> tuple[Any, ...]:
         first = handle.readline(1 << 16)  # a hyperfan-fan/1 file is one line of any length
     if STREAM_FORMAT in first:
         head, records = read_stream(path)
+        _check_header(head)
         rays: list[tuple[int, ...]] = []
         index: dict[tuple[int, ...], int] = {}
 
@@ -133,9 +134,11 @@ def _cones_of(path: str | Path, support: Any) -> tuple[Any, ...]:
     from .fan_json import cones_of_file
 
     head, cones = cones_of_file(path)
+    _check_header(head)
     dim = head["ambient_dim"]
     if not isinstance(dim, int) or isinstance(dim, bool) or dim < 0:
         raise ValueError("ambient_dim")
+    check_dimension(dim, str(path))
     file_rays = [tuple(r) for r in head["rays"]]
     if not all(len(r) == dim and all(type(x) is int for x in r) for r in file_rays):
         raise ValueError("rays that are not integer vectors")
@@ -156,6 +159,19 @@ def _cones_of(path: str | Path, support: Any) -> tuple[Any, ...]:
     counted = head.get("maximal_cones")
     total = counted if type(counted) is int else len(counted) if isinstance(counted, list) else 0
     return file_cones(), file_rays, dim, claimed, lineality, total
+
+
+def _check_header(head: dict[str, Any]) -> None:
+    """What :func:`read_fan` reads of a secondary fan's file besides its cones: the surface
+    (or the point configuration), so that a file it refuses is not verified instead."""
+    if head.get("surface") is not None:
+        from ..surface.formats import from_data
+
+        from_data(head["surface"])
+    elif head.get("kind") == "planar":
+        from ..planar.formats import points_from_data
+
+        points_from_data({"points": head["points"]})
 
 
 def _plain_fan_of_stream(path: str | Path) -> Any:

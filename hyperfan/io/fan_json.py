@@ -26,7 +26,7 @@ from typing import IO, Any, Iterator
 
 from .. import __version__
 from ..errors import FormatError
-from ..limits import check_dimension
+from ..limits import LIMITS, check_digits, check_dimension
 from ..numbers import format_rational, parse_rational
 from ..polyhedra.cone import Cone
 from ..polyhedra.fan import Fan, FanCone, FanFacet
@@ -297,6 +297,7 @@ class _Pieces:
                     raise
                 continue
             if end < len(self.text) or not self._more():  # a number may go on in the next piece
+                check_digits(self.text[self.at : end] if end - self.at > LIMITS.digits else "", "the fan file")
                 self.at = end
                 return value
 
@@ -356,11 +357,20 @@ def cones_of_file(path: str | Path) -> tuple[dict[str, Any], Iterator[tuple[list
         handle.close()
         raise ValueError("not a hyperfan-fan/1 file")
 
+    # what fan_from_data reads of each cone and facet must be there (verify judges the rest)
+    cone_keys, facet_keys = (("triangulation",), ("neighbour", "circuit")) if head.get("kind") == "planar" and head.get("surface") is None else (
+        ("triangulation", "removed_edges"), ("neighbour", "weakly_delaunay"))
+
     def records() -> Iterator[tuple[list[int], Any]]:
         with handle:
             pieces.take("[")
             for _ in pieces.separated("]"):
                 cone = pieces.value()
+                for key in cone_keys:
+                    cone[key]
+                for f in cone["facets"]:
+                    for key in facet_keys:
+                        f[key]
                 yield cone["rays"], [(f["normal"], f["rays"]) for f in cone["facets"]]
             for _ in members:  # the keys after the cones may not change what the cones mean
                 key = pieces.value()

@@ -160,8 +160,10 @@ def _record(data: dict[str, Any], dim: int, where: str) -> ConeRecord:
     except (KeyError, TypeError, ValueError) as error:
         what = f"the key {error}" if isinstance(error, KeyError) else str(error)
         raise FormatError(f"{where}: a malformed cone record ({type(error).__name__}: {what})") from None
-    if any(not all(isinstance(i, int) and 0 <= i < len(rays) for i in facet[1]) for facet in record.facets):
-        raise FormatError(f"{where}: a facet's \"rays\" must be indices into the cone's {len(rays)} rays")
+    count = len(rays)
+    for _, local, *_ in record.facets:  # min and max: this runs for every facet of every cone
+        if local and (not all(type(i) is int for i in local) or min(local) < 0 or max(local) >= count):
+            raise FormatError(f"{where}: a facet's \"rays\" must be indices into the cone's {len(rays)} rays")
     return record
 
 

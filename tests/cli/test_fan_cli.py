@@ -237,7 +237,7 @@ def test_progress_on_a_terminal(tmp_path):
     assert any(re.fullmatch(r"writing: \d+/\d+ cones, [\d.]+ cones/s(, about .+ left)?", line) for line in lines), lines
     assert text.endswith("\r"), "the last progress line is cleared"
     status, text = stderr_on_a_terminal("verify", fan)
-    assert status == 0 and "verify: 4/4 checks" in text
+    assert status == 0 and "verify: 286/286 cones" in text  # verify reads the cones one at a time
     status, text = stderr_on_a_terminal("fan", str(EXAMPLES / "sphere5.json"), "--quiet")
     assert status == 0 and text == ""
     status, text = stderr_on_a_terminal("fan", str(EXAMPLES / "tetrahedron.json"), delay="2")
