@@ -14,6 +14,8 @@ import hyperfan.io
 from hyperfan.cli.main import main
 from hyperfan.io import read_fan, verify_file, write_fan
 from hyperfan.io.fan_json import _Pieces, cones_of_file
+from hyperfan.planar.fan import secondary_fan
+from hyperfan.planar.points import PointConfiguration
 from hyperfan.polyhedra.fan import Fan
 from hyperfan.polyhedra.verify import FACETS, GAP, verify
 
@@ -115,6 +117,14 @@ def test_streamed_and_in_memory_verdicts_agree(surface_fans, tmp_path, monkeypat
                 streamed = verify_file(path)
             assert streamed.to_data() == expected.to_data() and streamed.is_valid
             assert not verify_file(path, support="complete").is_valid
+    # a planar fan (lineality space of dimension 3, complete support) is read one cone at a time too
+    planar = secondary_fan(PointConfiguration([(0, 0), (3, 0), (0, 3), (1, 1), (2, 1)]))
+    path = tmp_path / "planar.json"
+    write_fan(planar, path)
+    with monkeypatch.context() as patch:
+        patch.setattr(hyperfan.io, "read_fan", lambda *_: pytest.fail("read whole"))
+        streamed = verify_file(path)
+    assert streamed.to_data() == verify(read_fan(path), "complete").to_data() and streamed.is_valid
     # a cone missing: the whole fan is read, and the report is the in-memory one
     fan = surface_fans[0]
     smaller = Fan(fan.rays, [sorted(c) for c in fan.cone_rays[1:]])
