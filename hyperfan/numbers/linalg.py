@@ -133,8 +133,13 @@ def independent_rows(rows: Sequence[Sequence[int]]) -> list[int]:
     if not rows:
         return []
     reduced, _den, r = flint.fmpz_mat([list(v) for v in rows]).transpose().rref()
-    entries = _to_ints(reduced)
-    return [next(j for j, x in enumerate(entries[i]) if x) for i in range(r)]
+    pivots, j = [], 0
+    for i in range(r):  # the pivots increase: a scan of the entries up to each, not of all
+        while not reduced[i, j]:
+            j += 1
+        pivots.append(j)
+        j += 1
+    return pivots
 
 
 def scaled_inverse(matrix: Sequence[Sequence[int]]) -> list[list[int]]:
