@@ -254,7 +254,8 @@ def exact_facets(rays: Sequence[IntVector], lineality: Sequence[IntVector], ambi
 def facet_difference(facets: Keyed, recorded: Sequence[tuple[IntVector, Sequence[int]]], cone: Cone, ids: Sequence[int]) -> Optional[tuple[str, Optional[IntVector]]]:
     """``None`` if the ``recorded`` facets (normal, global ray indices) are exactly ``facets``
     (:func:`exact_facets` of ``cone``); else what differs, and a witness: a ray of the cone on
-    the wrong side of a recorded normal, or a point inside a facet that is not recorded."""
+    the wrong side of a recorded normal, or a point inside a facet that is not recorded
+    (``ids``: the global indices of ``cone.rays``; empty, no such point)."""
     claimed = [(tuple(normal), tuple(sorted(key))) for normal, key in recorded]
     if len(claimed) == len(facets) and set(claimed) == set(facets):
         return None
@@ -632,8 +633,10 @@ def verify_stream(
     rays (:func:`exact_facets`) and the recorded ones must be exactly those; (a) every ray is
     tested in the support once; (b) the facets go into the one facet dictionary
     (:class:`_Facets`), matched ones dropped; (c) the point of the first cone is tested in
-    every other as it passes.  Held at once: the rays, the sorted ray indices of every cone
-    (for duplicates), the facets not matched yet, and one cone.
+    every other as it passes.  A cone listed twice fails (b) or (c) (the theorem's step (1)),
+    so no set of the cones is kept: held at once are the rays, the facets not matched yet (in
+    a valid fan those in the support's boundary, which stay to the end, and a frontier), and
+    one cone.
     ``progress(cones done, total or cones done)`` as they are read."""
     target = support_cone(support, ambient_dim)
     if target is None or target.dim != ambient_dim:
@@ -656,7 +659,7 @@ def verify_stream(
             return None
         if not all(inside.contains(r) for r in vectors):
             return None
-        if recorded is not None and facet_difference(keyed, recorded, cone, ids) is not None:
+        if recorded is not None and facet_difference(keyed, recorded, cone, ()) is not None:
             return None
         for normal, facet in keyed:
             facets.add(facet, k, normal)

@@ -162,3 +162,31 @@ def test_a_file_cut_short_or_malformed_is_still_bad_input(tetrahedron_files, tmp
     plain.write_text(json.dumps({"format": "hyperfan-fan/1", "ambient_dim": 2, "rays": [[1, 0], [0, 1], [-1, -1]],
                                  "maximal_cones": [[0, 1], [1, 2], [0, 2]], "support": "complete"}))
     assert main(["verify", str(plain)]) == 0
+
+
+@pytest.mark.parametrize("suffix", [".json", ".jsonl"])
+def test_a_cone_listed_twice_is_not_valid(tetrahedron_files, tmp_path, suffix):
+    # the streamed check keeps no set of the cones: (b) and (c) catch the second copy
+    lines = tetrahedron_files[suffix].read_text().splitlines()
+    bad = tmp_path / f"twice{suffix}"
+    if suffix == ".json":
+        data = json.loads(lines[0])
+        data["cones"].append(data["cones"][5])
+        data["maximal_cones"].append(data["maximal_cones"][5])
+        bad.write_text(json.dumps(data))
+    else:
+        end = json.loads(lines[-1])
+        end["maximal_cones"] += 1
+        bad.write_text("\n".join([*lines[:-1], lines[6], json.dumps(end)]) + "\n")
+    assert verify_stream_refuses(bad)
+    report = verify_file(bad)
+    assert not report.is_valid and report.num_cones == 48
+
+
+def verify_stream_refuses(path: Path) -> bool:
+    """Whether the one-cone-at-a-time check hands the file over to the in-memory verifier."""
+    from hyperfan.io import _cones_of
+    from hyperfan.polyhedra.verify import verify_stream
+
+    cones, rays, dim, support, lineality, total = _cones_of(path, None)
+    return verify_stream(cones, rays, dim, support, lineality, total=total) is None
