@@ -342,8 +342,8 @@ class _Facets:
 def _certified(fan: Fan) -> tuple[tuple[Cone, ...], dict[int, Keyed], tuple[Violation, ...]]:
     """Every maximal cone of ``fan`` as the cone of its rays, with the facets computed from them
     (:func:`exact_facets`), and a ``wrong facets`` violation for each cone whose recorded facets
-    (the cone's own, and its :class:`FanFacet`s when the fan has them: what a fan file says)
-    differ.  Computed once per fan object (``polytopality`` verifies more than once)."""
+    differ: its :class:`FanFacet`s when the fan has them (what a fan file says; the readers
+    make the cone from the same normals), else the cone's own.  Computed once per fan object (``polytopality`` verifies more than once)."""
     known = fan.__dict__.get("_certified")
     if known is not None:
         return known
@@ -353,15 +353,14 @@ def _certified(fan: Fan) -> tuple[tuple[Cone, ...], dict[int, Keyed], tuple[Viol
     for k, claimed in enumerate(fan.maximal_cones):
         ids = [index.get(r, -1) for r in claimed.rays]
         exact, keyed = exact_facets(claimed.rays, claimed.lineality, fan.ambient_dim, ids)
-        recorded = [[(normal, [ids[i] for i in incident]) for normal, incident in zip(claimed.facets, claimed.facet_incidences)]]
-        if records is not None:  # what a fan file records, literally: compared first
-            recorded.insert(0, [(f.normal, f.rays) for f in records[k].facets])
-        for facet_list in recorded:
-            problem = facet_difference(keyed, facet_list, exact, [index.get(r, -1) for r in exact.rays])
-            if problem is not None:
-                message = f"cone {k} {sorted(fan.cone_rays[k])}: the facets recorded are not those of the cone of its rays: {problem[0]}"
-                wrong.append(Violation(FACETS, (k,), problem[1], message))
-                break
+        if records is not None:  # what a fan file records, literally (the cone's candidates are its normals)
+            recorded = [(f.normal, f.rays) for f in records[k].facets]
+        else:
+            recorded = [(normal, [ids[i] for i in incident]) for normal, incident in zip(claimed.facets, claimed.facet_incidences)]
+        problem = facet_difference(keyed, recorded, exact, [index.get(r, -1) for r in exact.rays])
+        if problem is not None:
+            message = f"cone {k} {sorted(fan.cone_rays[k])}: the facets recorded are not those of the cone of its rays: {problem[0]}"
+            wrong.append(Violation(FACETS, (k,), problem[1], message))
         cones.append(exact)
         facets[k] = keyed
     known = fan.__dict__["_certified"] = (tuple(cones), facets, tuple(wrong))
