@@ -132,12 +132,32 @@ class Cone:
         everything = (1 << len(normals)) - 1
         if not normals or everything in masks:
             return None
-        extreme = [
-            r for i, r in enumerate(distinct)
-            if not any(j != i and masks[j] & masks[i] == masks[i] for j in range(len(distinct)))
-        ]
-        cone = cls(extreme, (), normals, ambient_dim)
+        # the zero sets transposed (per normal, the rays on it), then r_i is extreme iff the
+        # rays on every facet through r_i are r_i alone (bit loops inline: this runs per cone)
+        on = [0] * len(normals)
+        for i, mask in enumerate(masks):
+            bit = 1 << i
+            while mask:
+                low = mask & -mask
+                on[low.bit_length() - 1] |= bit
+                mask ^= low
+        kept = []
+        everyone = (1 << len(distinct)) - 1
+        for i, mask in enumerate(masks):
+            common = everyone
+            while mask:
+                low = mask & -mask
+                common &= on[low.bit_length() - 1]
+                mask ^= low
+            if common == 1 << i:
+                kept.append(i)
+        cone = cls.__new__(cls)  # the rays are primitive, distinct and sorted already
+        cone.ambient_dim, cone.lineality, cone._candidates = ambient_dim, (), tuple(normals)
+        cone.rays = tuple(distinct[i] for i in kept)
         cone.__dict__["dim"] = ambient_dim
+        if len(kept) < len(distinct):  # over the kept rays (in the same order)
+            on = [sum(1 << position for position, i in enumerate(kept) if row >> i & 1) for row in on]
+        cone._candidate_masks = tuple(on)  # no scalar product is computed again for the facets
         return cone
 
     @classmethod

@@ -20,17 +20,24 @@ The method for pure fans: facet matching
 ========================================
 
 Let S be a convex cone of dimension d (the support), and C_1, ..., C_m cones of dimension d
-in the span of S with the fan's lineality space.  The verifier checks
+in the span of S with the fan's lineality space, each the conical hull of its rays (plus the
+lineality space).  The verifier computes the facets of every C_i from its rays (the compiled
+double description, :meth:`Cone.from_rays`); facets recorded with the cones (in a fan file,
+or by a traversal) are never used, only compared, and a difference is a violation of its
+own (``wrong facets``).  It checks
 
 (a) every C_i lies in S;
-(b) every facet F of a C_i (as a set: its rays) is a facet of exactly one other C_j, and
-    C_j lies on the other side (its inner normal at F is the opposite one), unless F lies in
-    a facet hyperplane of S, and then it is a facet of no other C_j;
-(c) one point p in the interior of C_1 lies in no other C_j;
+(b) for every facet F of a C_i (as a set: its rays) that does not lie in a facet hyperplane
+    of S, as many C_j have F as a facet with their inner normal at F on one side as on the
+    other (in a fan: one on each side); in a facet hyperplane of S, only one C_j has F;
+(c) one point p in the interior of C_1 lies in no other C_j.
 
-and no two C_i are equal.  Cost: the facets of every cone, one dictionary of facets, one
-point test per cone: linear in the number of cones (and in the number of rays for the
-boundary test).
+(b) is one dictionary of facets in which a cone on the other side of a facet cancels a cone
+already there, and a matched facet is dropped: what is left at the end are the facets in
+the boundary of S and the violations.  So the cones can come one at a time
+(:func:`verify_stream`), holding only the facets not matched yet.  Cost: the facets of every
+cone, one dictionary of facets, one point test per cone: linear in the number of cones (and
+in the number of rays for the boundary test).
 
 *Theorem.*  (a), (b), (c) hold iff the C_i are the maximal cones of a fan with support S.
 
@@ -38,19 +45,22 @@ boundary test).
 a facet F of C_i that is not in the boundary of S are covered, by a cone meeting C_i in a
 common face that contains a relative interior point of F, hence in F; so F is a facet of it,
 which lies on the other side, and there is only one such cone (two would share interior
-points).  A facet in one cone only has uncovered points just beyond it, so it lies in the
-boundary of S, i.e. in a proper face of S, i.e. in a facet hyperplane of S.  (c) holds as
-interiors are disjoint.
+points), and only one on the side of C_i for the same reason.  A facet in one cone only has
+uncovered points just beyond it, so it lies in the boundary of S, i.e. in a proper face of
+S, i.e. in a facet hyperplane of S, and two cones with it would share interior points.
+(c) holds as interiors are disjoint.
 
 If: (1) *Every generic point of S is covered exactly once.*  For x generic (in the interior
 of S, in no face of dimension d-2 of any C_i and in no intersection of two different facet
 hyperplanes) let c(x) be the number of C_i containing x.  Along a generic segment c changes
 only where the segment crosses a facet hyperplane, at a point z of the relative interior of
 some facets F, all in one hyperplane.  Each such F is interior (z is in the interior of S),
-so by (b) it is a facet of exactly two cones, one on each side: leaving one side and entering
+so by (b) as many cones have it on one side as on the other: leaving one side and entering
 the other, c does not change.  So c is constant on the generic points (they are connected,
 S being convex) and c = 1 near p by (c).  Hence the interiors are pairwise disjoint and, the
-cones being closed, they cover S; with (a) the union is S.
+cones being closed, they cover S; with (a) the union is S.  In particular no cone is listed
+twice, and the cones having a facet F are one on each side (F interior) or one (F in the
+boundary of S): cones on the same side of F would share the points just beyond it.
 
 (2) *All cones have the same lineality space.*  A generic path from the interior of C_i to
 that of C_j crosses facets F from one cone to the cone across F, which shares F; a cone and
@@ -77,6 +87,15 @@ only the first 100 facets without a neighbour are diagnosed (a scan of all cones
 it a gap, an overlap or an improper intersection?); the others are counted in one
 ``more unmatched facets`` entry.  A fan checked against the wrong support has one such
 facet per boundary facet.
+
+Two entry points, one method: :func:`verify` holds the fan (and diagnoses every violation
+with the cones at hand); :func:`verify_stream` takes the cones one at a time and holds only
+the rays and the facets not matched yet, and says "valid" or hands over to :func:`verify`
+(``hyperfan.io.verify_file`` does both).  They share the facets from the rays
+(:func:`exact_facets`), the comparison with the recorded ones (:func:`facet_difference`),
+the support's tests (:class:`_Support`) and the facet dictionary (:class:`_Facets`).  Written
+by hand rather than delegated to polymake's ``check_fan`` (a peer the tests compare with):
+the core does not depend on polymake, and a report names each violation with a witness.
 """
 
 from __future__ import annotations
@@ -93,7 +112,7 @@ from .fan import Fan
 
 IntVector = tuple[int, ...]
 
-__all__ = ["Violation", "Report", "verify", "support_cone", "KINDS"]
+__all__ = ["Violation", "Report", "verify", "verify_stream", "support_cone", "KINDS"]
 
 DUPLICATE = "duplicated cone"
 OVERLAP = "overlapping cones"
@@ -103,7 +122,8 @@ GAP = "gap"
 OUTSIDE = "outside the support"
 LINEALITY = "lineality"
 UNMATCHED = "more unmatched facets"
-KINDS = (DUPLICATE, OVERLAP, IMPROPER, NOT_MAXIMAL, GAP, OUTSIDE, LINEALITY, UNMATCHED)
+FACETS = "wrong facets"
+KINDS = (DUPLICATE, OVERLAP, IMPROPER, NOT_MAXIMAL, GAP, OUTSIDE, LINEALITY, UNMATCHED, FACETS)
 DIAGNOSED = 100 # unmatched facets diagnosed in detail (each costs a scan of all cones)
 
 
@@ -210,10 +230,152 @@ class _Locator:
         return found
 
 
+# -- the pieces both verifiers share: facets from the rays, the support, the facet dictionary --
+
+Keyed = list[tuple[IntVector, tuple[int, ...]]]  # a cone's facets: (inner normal, sorted global ray indices)
+
+
+def exact_facets(rays: Sequence[IntVector], lineality: Sequence[IntVector], ambient_dim: int, ids: Sequence[int]) -> tuple[Cone, Keyed]:
+    """The cone of ``rays`` (and ``lineality``) and its facets, computed from the rays alone
+    (:meth:`Cone.from_rays`: the compiled double description for pointed full-dimensional
+    cones, cdd otherwise), each as ``(inner normal, key)`` with the key the sorted global indices
+    of its rays (``ids[i]`` that of ``rays[i]``).  Nothing a file or a traversal recorded is used."""
+    cone = Cone.from_rays(rays, lineality, ambient_dim=ambient_dim)
+    index = dict(zip(rays, ids))
+    local = [index.get(r, -1) for r in cone.rays]
+    ordered = all(a < b for a, b in zip(local, local[1:]))  # then every key comes out sorted
+    keyed = []
+    for normal, mask in zip(cone.facets, cone.facet_masks):
+        key = [g for i, g in enumerate(local) if mask >> i & 1]
+        keyed.append((normal, tuple(key if ordered else sorted(key))))
+    return cone, keyed
+
+
+def facet_difference(facets: Keyed, recorded: Sequence[tuple[IntVector, Sequence[int]]], cone: Cone, ids: Sequence[int]) -> Optional[tuple[str, Optional[IntVector]]]:
+    """``None`` if the ``recorded`` facets (normal, global ray indices) are exactly ``facets``
+    (:func:`exact_facets` of ``cone``); else what differs, and a witness: a ray of the cone on
+    the wrong side of a recorded normal, or a point inside a facet that is not recorded
+    (``ids``: the global indices of ``cone.rays``; empty, no such point)."""
+    claimed = [(tuple(normal), tuple(sorted(key))) for normal, key in recorded]
+    if len(claimed) == len(facets) and set(claimed) == set(facets):
+        return None
+    wrong = [f for f in dict.fromkeys(claimed) if f not in set(facets)]
+    missing = [f for f in facets if f not in set(claimed)]
+    parts, point = [], None
+    for normal, key in wrong:
+        negative = next((r for r in cone.rays if dot(normal, r) < 0), None) if len(normal) == cone.ambient_dim else None
+        if negative is not None:
+            parts.append(f"the recorded normal {list(normal)} (rays {list(key)}) is negative at the ray {list(negative)}")
+            point = point or negative
+        else:
+            parts.append(f"the recorded normal {list(normal)} with rays {list(key)} is not a facet of it")
+    position = {g: i for i, g in enumerate(ids)}
+    for normal, key in missing:
+        parts.append(f"its facet with normal {list(normal)} on the rays {list(key)} is not recorded")
+        if point is None and all(g in position for g in key):
+            point = tuple(map(sum, zip(*(cone.rays[position[g]] for g in key)))) if key else None
+    if not parts:
+        parts.append("a facet is recorded twice")
+    return "; ".join(parts), point
+
+
+class _Support:
+    """Tests of the support S on rays, each ray once: whether it lies in S, and the bit mask of
+    the facets of S vanishing on it (a facet of a cone lies in a facet hyperplane of S iff the
+    masks of its rays meet)."""
+
+    def __init__(self, cone: Cone):
+        self.cone = cone
+        self.everything = (1 << len(cone.facets)) - 1
+        self.known: dict[IntVector, tuple[bool, int]] = {}
+
+    def _test(self, r: IntVector) -> tuple[bool, int]:
+        found = self.known.get(r)
+        if found is None:
+            mask = sum(1 << i for i, s in enumerate(self.cone.facets) if not dot(s, r))
+            found = self.known[r] = (self.cone.contains(r), mask)
+        return found
+
+    def contains(self, r: IntVector) -> bool:
+        return self._test(r)[0]
+
+    def in_boundary(self, rays: Iterable[IntVector]) -> bool:
+        mask = self.everything
+        for r in rays:
+            mask &= self._test(r)[1]
+        return bool(mask)
+
+
+class _Facets:
+    """The facet dictionary of condition (b), one for both verifiers.  For each facet, by its
+    key (the sorted global indices of its rays), the cones having it that are not matched yet,
+    all on one side: a cone on the other side cancels one of them.  A cone is stored as the
+    integer ``2 k + (side < 0)``, one per facet, a list only when several are left; matched
+    facets are dropped, so a stream holds only the facets still open."""
+
+    def __init__(self) -> None:
+        self.open: dict[tuple[int, ...], Any] = {}
+
+    def add(self, key: tuple[int, ...], cone: int, normal: IntVector) -> None:
+        code = 2 * cone + (next(x for x in normal if x) < 0 if any(normal) else 0)
+        entry = self.open.get(key)
+        if entry is None:
+            self.open[key] = code
+        elif type(entry) is int:
+            if (entry ^ code) & 1:
+                del self.open[key]
+            else:
+                self.open[key] = [entry, code]
+        elif (entry[0] ^ code) & 1:
+            entry.pop()
+            if len(entry) == 1:
+                self.open[key] = entry[0]
+        else:
+            entry.append(code)
+
+    def left(self) -> Iterable[tuple[tuple[int, ...], list[int]]]:
+        """The facets not matched: their keys and cones (all on one side)."""
+        for key, entry in self.open.items():
+            yield key, [entry >> 1] if type(entry) is int else [c >> 1 for c in entry]
+
+
+def _certified(fan: Fan) -> tuple[tuple[Cone, ...], dict[int, Keyed], tuple[Violation, ...]]:
+    """Every maximal cone of ``fan`` as the cone of its rays, with the facets computed from them
+    (:func:`exact_facets`), and a ``wrong facets`` violation for each cone whose recorded facets
+    differ: its :class:`FanFacet`s when the fan has them (what a fan file says; the readers
+    make the cone from the same normals), else the cone's own.  Computed once per fan object (``polytopality`` verifies more than once)."""
+    known = fan.__dict__.get("_certified")
+    if known is not None:
+        return known
+    index = fan._ray_index
+    cones, facets, wrong = [], {}, []
+    records = fan.fan_cones if "fan_cones" in fan.__dict__ else None
+    for k, claimed in enumerate(fan.maximal_cones):
+        ids = [index.get(r, -1) for r in claimed.rays]
+        exact, keyed = exact_facets(claimed.rays, claimed.lineality, fan.ambient_dim, ids)
+        if records is not None:  # what a fan file records, literally (the cone's candidates are its normals)
+            recorded = [(f.normal, f.rays) for f in records[k].facets]
+        else:
+            recorded = [(normal, [ids[i] for i in incident]) for normal, incident in zip(claimed.facets, claimed.facet_incidences)]
+        problem = facet_difference(keyed, recorded, exact, [index.get(r, -1) for r in exact.rays])
+        if problem is not None:
+            message = f"cone {k} {sorted(fan.cone_rays[k])}: the facets recorded are not those of the cone of its rays: {problem[0]}"
+            wrong.append(Violation(FACETS, (k,), problem[1], message))
+        cones.append(exact)
+        facets[k] = keyed
+    known = fan.__dict__["_certified"] = (tuple(cones), facets, tuple(wrong))
+    return known
+
+
 class _Checker:
-    def __init__(self, fan: Fan):
+    def __init__(self, fan: Fan, cones: Optional[list[Cone]] = None, facets: Optional[dict[int, Keyed]] = None):
+        """``cones``, ``facets``: those of :func:`_certified` (computed when not given)."""
         self.fan = fan
-        self.cones = fan.maximal_cones
+        if cones is None or facets is None:
+            exact, facets, _ = _certified(fan)
+            cones = list(exact)
+        self.cones = cones
+        self.facets = facets  # per cone, from its rays
         self.found: list[Violation] = []
         self._seen: set[tuple[str, tuple[int, ...]]] = set()
         self.locator: Optional[_Locator] = None
@@ -282,36 +444,28 @@ class _Checker:
     # -- facet matching -------------------------------------------------------------------
 
     def facet_matching(self, top: list[int], support: Cone, others: list[int]) -> None:
-        facets: dict[frozenset[int], list[tuple[int, IntVector]]] = {}
-        local_maps = {}
+        facets = _Facets()
         for k in top:
-            cone = self.cones[k]
-            local = [self.fan._ray_index[r] for r in cone.rays]
-            local_maps[k] = local
-            for normal, incident in zip(cone.facets, cone.facet_incidences):
-                facets.setdefault(frozenset(local[i] for i in incident), []).append((k, normal))
-        boundary_normals = support.facets
-        undiagnosed: list[tuple[int, frozenset[int]]] = []
+            for normal, key in self.facets[k]:
+                facets.add(key, k, normal)
+        boundary = _Support(support)
+        undiagnosed: list[tuple[int, tuple[int, ...]]] = []
         diagnosed = 0
-        for key, entries in facets.items():
-            if len(entries) == 2 and entries[0][1] == tuple(-x for x in entries[1][1]):
-                continue
+        for key, entries in facets.left():
             rays = [self.fan.rays[i] for i in key]
             if len(entries) == 1:
-                if any(all(dot(s, r) == 0 for r in rays) for s in boundary_normals):
+                if boundary.in_boundary(rays):
                     continue
+                k = entries[0]
                 if diagnosed < DIAGNOSED:
                     diagnosed += 1
-                    self.unmatched(entries[0][0], entries[0][1], key, rays, support, top)
+                    normal = next(a for a, f in self.facets[k] if f == key)
+                    self.unmatched(k, normal, key, rays, support, top)
                 else:
-                    undiagnosed.append((entries[0][0], key))
+                    undiagnosed.append((k, key))
                 continue
-            by_side: dict[IntVector, list[int]] = {}
-            for k, normal in entries:
-                by_side.setdefault(normal, []).append(k)
-            for side in by_side.values():
-                for other in side[1:]:
-                    self.pair(side[0], other)
+            for other in entries[1:]:
+                self.pair(entries[0], other)
         if undiagnosed:
             k, key = undiagnosed[0]
             z = tuple(sum(col) for col in zip(*(self.fan.rays[i] for i in key))) if key else None
@@ -321,7 +475,7 @@ class _Checker:
                 f"(after {DIAGNOSED} diagnosed above), e.g. the facet {sorted(key)} of cone {k}, through {list(z or ())}",
             )
 
-    def unmatched(self, k: int, normal: IntVector, key: frozenset[int], rays: list[IntVector], support: Cone, top: list[int]) -> None:
+    def unmatched(self, k: int, normal: IntVector, key: tuple[int, ...], rays: list[IntVector], support: Cone, top: list[int]) -> None:
         z = tuple(sum(col) for col in zip(*rays)) if rays else (0,) * self.fan.ambient_dim
         locator = self.locate(top)
         for j in locator.containing(z):
@@ -378,15 +532,12 @@ def verify(fan: Fan, support: Any = None, progress: ProgressCallback | None = No
     step = progress or no_progress
     target = support_cone(support, fan.ambient_dim)
     check = _Checker(fan)
-    cones = fan.maximal_cones
+    cones = check.cones
+    for v in _certified(fan)[2]:
+        check.add(v.kind, v.cones, v.point, v.message)
     active: list[int] = []
     keys: dict[tuple, int] = {}
-    known: dict[IntVector, bool] = {}  # the cones share their rays: each is tested once
-
-    def inside(r: IntVector) -> bool:
-        if r not in known:
-            known[r] = target.contains(r)
-        return known[r]
+    inside = _Support(target) if target is not None else None  # the cones share their rays: each is tested once
 
     for k, cone in enumerate(cones):
         if cone.lineality != fan.lineality:
@@ -397,8 +548,8 @@ def verify(fan: Fan, support: Any = None, progress: ProgressCallback | None = No
             check.add(DUPLICATE, (keys[cone.key], k), cone.relative_interior_point(), f"cones {keys[cone.key]} and {k} are the same cone {check.rays_text(k)}")
             continue
         keys[cone.key] = k
-        if target is not None:
-            outside = next((r for r in [*cone.rays, *cone.lineality, *(tuple(-x for x in v) for v in cone.lineality)] if not inside(r)), None)
+        if inside is not None:
+            outside = next((r for r in [*cone.rays, *cone.lineality, *(tuple(-x for x in v) for v in cone.lineality)] if not inside.contains(r)), None)
             if outside is not None:
                 check.add(OUTSIDE, (k,), outside, f"cone {k} {check.rays_text(k)} contains {list(outside)}, which is not in the support")
                 continue
@@ -424,12 +575,12 @@ def verify(fan: Fan, support: Any = None, progress: ProgressCallback | None = No
 
 
 def _verify_without_support(check: _Checker, active: list[int]) -> str:
-    cones = check.fan.maximal_cones
+    cones = check.cones
     dim = max(cones[k].dim for k in active)
     span = cones[active[0]].equations
     if all(cones[k].dim == dim and cones[k].equations == span for k in active):
         hull = Cone.from_rays([r for k in active for r in cones[k].rays], check.fan.lineality, ambient_dim=check.fan.ambient_dim)
-        trial = _Checker(check.fan)
+        trial = _Checker(check.fan, check.cones, check.facets)
         trial.facet_matching(active, hull, [])
         trial.generic_point(active)
         if not trial.found:
@@ -457,3 +608,69 @@ def _uncovered_point(support: Cone, cones: Sequence[Cone]) -> IntVector:
         if support.relative_interior_contains(point) and not any(c.contains(point) for c in cones):
             return _scaled(point)
     return q
+
+
+def verify_stream(
+    cones: Iterable[tuple[Sequence[int], Optional[Sequence[tuple[IntVector, Sequence[int]]]]]],
+    rays: Sequence[IntVector],
+    ambient_dim: int,
+    support: Any,
+    lineality: Sequence[IntVector] = (),
+    progress: ProgressCallback | None = None,
+    total: int = 0,
+) -> Optional[Report]:
+    """The verifier of the module docstring on a fan given one maximal cone at a time, in
+    memory proportional to its facets rather than to its cones: the report of a valid fan, or
+    ``None`` when the fan needs :func:`verify` on the whole of it to say what is wrong (or is
+    not of the kind checked here: the support ``None`` or not full-dimensional, a cone not of
+    full dimension, not pointed modulo ``lineality``, given with a ray that is not extreme or
+    by rays not primitive and orthogonal to ``lineality``).
+
+    ``cones`` yields per maximal cone the global indices of its rays into ``rays`` (which may
+    grow while the cones are read) and the facets the file recorded, ``(inner normal, global
+    ray indices)`` (``None``: nothing recorded).  Each cone's facets are computed from its
+    rays (:func:`exact_facets`) and the recorded ones must be exactly those; (a) every ray is
+    tested in the support once; (b) the facets go into the one facet dictionary
+    (:class:`_Facets`), matched ones dropped; (c) the point of the first cone is tested in
+    every other as it passes.  A cone listed twice fails (b) or (c) (the theorem's step (1)),
+    so no set of the cones is kept: held at once are the rays, the facets not matched yet (in
+    a valid fan those in the support's boundary, which stay to the end, and a frontier), and
+    one cone.
+    ``progress(cones done, total or cones done)`` as they are read."""
+    target = support_cone(support, ambient_dim)
+    if target is None or target.dim != ambient_dim:
+        return None
+    lineality = Cone.from_rays([], lineality, ambient_dim=ambient_dim).lineality
+    inside = _Support(target)
+    if not all(inside.contains(v) and inside.contains(tuple(-x for x in v)) for v in lineality):
+        return None
+    facets = _Facets()
+    point: Optional[IntVector] = None
+    count = 0
+    for count, (ids, recorded) in enumerate(cones, start=1):
+        if progress is not None and count % 256 == 0:
+            progress(count, max(total, count))
+        k = count - 1
+        ids = list(dict.fromkeys(ids))
+        vectors = [rays[i] for i in ids]
+        cone, keyed = exact_facets(vectors, lineality, ambient_dim, ids)
+        if cone.dim != ambient_dim or cone.lineality != lineality or len(cone.rays) != len(ids) or set(cone.rays) != set(vectors):
+            return None
+        if not all(inside.contains(r) for r in vectors):
+            return None
+        if recorded is not None and facet_difference(keyed, recorded, cone, ()) is not None:
+            return None
+        for normal, facet in keyed:
+            facets.add(facet, k, normal)
+        if point is None:
+            point = cone.relative_interior_point()
+        elif all(dot(a, point) >= 0 for a in cone.facets):
+            return None
+    if not count:
+        return None
+    for key, entries in facets.left():
+        if len(entries) != 1 or not inside.in_boundary(rays[i] for i in key):
+            return None
+    if progress is not None:
+        progress(count, count)
+    return Report(_describe(support, target), "facet matching", count)
