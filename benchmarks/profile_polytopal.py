@@ -69,7 +69,7 @@ def main() -> None:
     parser.add_argument("fans", nargs="+")
     parser.add_argument("--output", default=str(ROOT / "benchmarks" / "results" / "polytopal_phases.md"))
     args = parser.parse_args()
-    lines = [f"Phases of polytopality (`python3 benchmarks/profile_polytopal.py {' '.join(args.fans)}`), one process per run of this script, "
+    lines = [f"Phases of polytopality (`python3 benchmarks/profile_polytopal.py {' '.join(Path(f).name for f in args.fans)}`), one process per run of this script, "
              "peak resident memory of the process so far.", ""]
     for path in args.fans:
         lines += [f"### {Path(path).name}", "", "| phase | seconds | peak MiB | notes |", "| --- | ---: | ---: | --- |"]
