@@ -42,6 +42,9 @@ __all__ = [
     "LIMITS",
     "load_json",
     "read_json",
+    "WorkTooLargeError",
+    "available_memory",
+    "check_memory",
     "check_digits",
     "check_dimension",
     "check_cones",
@@ -119,6 +122,30 @@ def read_json(path: str | Path, missing: str | None = None) -> Any:
         raise InputError(missing) from None
     except OSError as error:
         raise FormatError(f"cannot read {path}: {error.strerror}") from None
+
+
+class WorkTooLargeError(InputError):
+    """The work would not fit in memory: raised before it starts, with what it would need."""
+
+
+def available_memory() -> int | None:
+    """Bytes of memory available now (Linux's MemAvailable), None where unknown."""
+    try:
+        with open("/proc/meminfo") as meminfo:
+            for line in meminfo:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        return None
+    return None
+
+
+def check_memory(what: str, needed: float) -> None:
+    """Refuse (:class:`WorkTooLargeError`, exit status 2) before it starts work that would
+    need more than the memory available now: being killed by the kernel an hour in is worse."""
+    available = available_memory()
+    if available is not None and needed > available:
+        raise WorkTooLargeError(f"{what} would need about {needed / 2**30:.1f} GiB of memory, {available / 2**30:.1f} GiB are available; not started")
 
 
 def check_dimension(dim: int, where: str, what: str = "ambient dimension") -> None:

@@ -50,12 +50,17 @@ def atomic_write(path: str | Path, content: str | bytes) -> None:
     write(path, content)
 
 
+READ_BYTES_PER_BYTE = 20  # memory of a fan read whole per byte of its file (measured 16-17 at 8k-149k cones: docs/limits.md)
+
+
 def read_fan(path: str | Path) -> Any:
     """The fan in ``path``, any of the formats above (:class:`FormatError` naming the
     problem otherwise)."""
+    from ..limits import check_memory
     from .stream import STREAM_FORMAT, fan_from_stream
 
     try:
+        check_memory(f"reading {path} whole", READ_BYTES_PER_BYTE * Path(path).stat().st_size)
         with Path(path).open(encoding="utf-8") as handle:
             first = handle.readline(1 << 20)  # the stream's header names its format first; a JSON file is one line
     except OSError as error:

@@ -58,6 +58,7 @@ from typing import Any, Optional
 import flint
 
 from ..errors import CertificateError, InputError, InternalError
+from ..limits import WorkTooLargeError, check_memory
 from ..numbers import dot, format_integer, format_rational, get_backend, parse_rational, primitive_integer_vector
 from ..numbers.linalg import canonical_basis, kernel, products, project_orthogonally, rank, solve, to_fmpq
 from ..progress import ProgressCallback, no_progress
@@ -202,10 +203,6 @@ DENOMINATORS = (10**6, 10**12, None)  # rational reconstruction bounds of Farkas
 EXACT_LP_ENTRIES = 4_000_000  # (walls or cone relations) x rays: beyond this the exact LP is refused
 
 
-class WorkTooLargeError(InputError):
-    """The work would not fit: raised before it starts, with what it would need."""
-
-
 def polytopality(fan: Fan, progress: ProgressCallback | None = None, method: str = "auto") -> Polytopality:
     """Decide exactly whether ``fan`` is the inner normal fan of a polyhedron;
     ``progress(k, POLYTOPALITY_STEPS)`` when the first k of :data:`POLYTOPALITY_PHASES`
@@ -249,7 +246,7 @@ def _decide(fan: Fan, step: ProgressCallback, method: str) -> Polytopality:
                 return found
             if bend is not None and bend <= BEND:
                 walls, relations = walls_of(fan), cone_relations(fan)
-                _fits("the floating-point Farkas LP", PROPOSER_BYTES * sum(len(rel) + 1 for rel in [*(w.relation for w in walls), *(r for _, r in relations)]))
+                check_memory("the floating-point Farkas LP", PROPOSER_BYTES * sum(len(rel) + 1 for rel in [*(w.relation for w in walls), *(r for _, r in relations)]))
                 found = _proposed_farkas(fan, hull, report, walls, relations, step)
                 if found is not None:
                     return found
@@ -261,25 +258,6 @@ def _decide(fan: Fan, step: ProgressCallback, method: str) -> Polytopality:
 
 
 PROPOSER_BYTES = 400  # memory of the proposer per nonzero of its matrix (HiGHS, NumPy and the Python rows), generously
-
-
-def _available_memory() -> Optional[int]:
-    """Bytes of memory available now (Linux's MemAvailable), None where unknown."""
-    try:
-        with open("/proc/meminfo") as meminfo:
-            for line in meminfo:
-                if line.startswith("MemAvailable:"):
-                    return int(line.split()[1]) * 1024
-    except OSError:
-        return None
-    return None
-
-
-def _fits(what: str, needed: float) -> None:
-    """Raise :class:`WorkTooLargeError` (before starting) if ``needed`` bytes are not available."""
-    available = _available_memory()
-    if available is not None and needed > available:
-        raise WorkTooLargeError(f"{what} would need about {needed / 2**30:.1f} GiB of memory, {available / 2**30:.1f} GiB are available; not started")
 
 
 def _reconstructed(floats: list[float], bound: Optional[int]) -> list[Fraction]:
@@ -308,7 +286,7 @@ def _proposed_by_plan(fan: Fan, hull: Cone, report: Report, step: ProgressCallba
     walls = _wall_triples(fan)
     step(1, POLYTOPALITY_STEPS)
     d = fan.ambient_dim
-    _fits("the floating-point LP", PROPOSER_BYTES * ((len(fan.rays) - len(plan.free) + len(plan.solved)) * (d + 1) + len(walls) * (d + 2)))
+    check_memory("the floating-point LP", PROPOSER_BYTES * ((len(fan.rays) - len(plan.free) + len(plan.solved)) * (d + 1) + len(walls) * (d + 2)))
     scales = [max(abs(x) for x in ray) for ray in fan.rays]
     bend, floats = float_lp.propose_heights_planned(fan.rays, scales, plan, walls)
     if bend is None or floats is None or bend <= BEND:
@@ -316,7 +294,7 @@ def _proposed_by_plan(fan: Fan, hull: Cone, report: Report, step: ProgressCallba
         return None, bend
     fitted = float_lp.fit_to_plan(fan.rays, scales, plan, floats)
     bits = max((abs(x).bit_length() for r in fan.rays for x in r), default=1)
-    _fits("the exact extension of the heights", 2 * (len(fan.rays) + len(fan) * d) * (1 + len(plan.solved)) * (VALUE_BITS * d * bits / 8 + 64))
+    check_memory("the exact extension of the heights", 2 * (len(fan.rays) + len(fan) * d) * (1 + len(plan.solved)) * (VALUE_BITS * d * bits / 8 + 64))
     step(2, POLYTOPALITY_STEPS)
     for scale in SCALES:
         extended = pl_functions.extend(fan.rays, plan, [Fraction(round(f * scale), scale) * m for f, m in zip(fitted, (scales[r] for r in plan.free))])
@@ -376,7 +354,7 @@ def _exact(fan: Fan, hull: Cone, report: Report, walls: list[Wall], relations: l
                if float_lp.available() else "Install highspy (pip install 'hyperfan[lp]') for the floating-point proposer.")
         )
     bits = max((abs(x).bit_length() for r in fan.rays for x in r), default=1)
-    _fits("the exact polytopality LP", entries * (48 + fan.ambient_dim * bits // 4))
+    check_memory("the exact polytopality LP", entries * (48 + fan.ambient_dim * bits // 4))
     basis = piecewise_linear_basis(fan, gauge=True)
     n = len(fan.rays)
     wall_rows = [[0] * n for _ in walls]

@@ -11,6 +11,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from strategies import surfaces
 
+from hyperfan import limits
 from hyperfan.errors import CertificateError
 from hyperfan.polyhedra import polytopal
 from hyperfan.polyhedra.examples import mother_of_all_examples as mother
@@ -123,7 +124,7 @@ def test_random_surface_fans_get_checked_certificates_and_tampering_is_caught(su
 
 
 def test_work_that_does_not_fit_in_memory_is_refused_before_it_starts(monkeypatch):
-    monkeypatch.setattr(polytopal, "_available_memory", lambda: 1000)
+    monkeypatch.setattr(limits, "available_memory", lambda: 1000)
     for method in ("float", "exact"):
         with pytest.raises(WorkTooLargeError, match="GiB of memory"):
             polytopality(mother(0), method=method)
@@ -135,6 +136,21 @@ def test_the_command_line_exits_2_when_the_work_does_not_fit(tmp_path, monkeypat
 
     path = tmp_path / "mother.json"
     write_fan(mother(0), path, "hyperfan")
-    monkeypatch.setattr(polytopal, "_available_memory", lambda: 1000)
+    monkeypatch.setattr(limits, "available_memory", lambda: 1000)
     assert main(["polytopal", str(path)]) == 2
-    assert "would need" in capsys.readouterr().err
+    assert f"reading {path} whole would need" in capsys.readouterr().err  # before the file is read
+
+
+def test_a_fan_file_too_big_for_the_memory_is_refused_before_it_is_read(tmp_path, monkeypatch):
+    """Issue 15: never exhaust the machine.  read_fan estimates the memory of the fan from the
+    file's size (the factor measured on fans of 8k-149k cones) and refuses before reading."""
+    from hyperfan.io import READ_BYTES_PER_BYTE, read_fan, write_fan
+
+    path = tmp_path / "mother.json"
+    write_fan(mother(0), path, "hyperfan")
+    size = path.stat().st_size
+    monkeypatch.setattr(limits, "available_memory", lambda: READ_BYTES_PER_BYTE * size - 1)
+    with pytest.raises(WorkTooLargeError, match="GiB of memory"):
+        read_fan(path)
+    monkeypatch.setattr(limits, "available_memory", lambda: READ_BYTES_PER_BYTE * size)
+    assert read_fan(path).f_vector == mother(0).f_vector
