@@ -10,7 +10,9 @@ What it measures: whole processes (start-up included), the median of ``--repeats
 the same files: surface fans of the fan issue (``hyperfan fan`` on the examples: 47, 286
 and 1494 maximal cones, support the orthant), random surfaces with random lengths (the
 polytopality issue's: a five-punctured sphere, a four-punctured torus, a thrice-punctured
-torus with 20-digit lengths) and planar secondary fans from gfan (``gfan _secondaryfan``: grid
+torus with 20-digit lengths), non-polytopal fans (the products of Sage's "mother of all
+examples" with the fans of the five- and six-punctured spheres: 2,860 and 14,940 cones, which
+are not polytopal as a product is polytopal exactly when both factors are) and planar secondary fans from gfan (``gfan _secondaryfan``: grid
 3x3 and the 9-gon, 387 and 429 cones, complete with a 3-dimensional lineality space); with
 ``--big DIR``, also the fan files ``DIR/generic6.json`` (the polytopality issue's generic
 six-punctured sphere, 8,382 cones), ``DIR/sphere7.json`` (24,274 cones) and ``DIR/sphere8.json``
@@ -144,6 +146,15 @@ def make_fans(work: Path, quick: bool, big: Path | None) -> dict[str, tuple[Path
     for file in BIG if big else []:
         if (big / file).exists():
             fans[file.split(".")[0]] = (big / file, "orthant")
+    if not quick:  # non-polytopal fans at scale: the mother of all examples times a sphere's fan
+        from hyperfan.io import write_fan
+        from hyperfan.polyhedra.examples import mother_of_all_examples
+        from hyperfan.secondary.traversal import secondary_fan
+
+        for punctures in (5, 6):
+            name = f"mother_x_sphere{punctures}"
+            write_fan(mother_of_all_examples(0).product(secondary_fan(library.sphere(punctures))), work / f"{name}.json", "hyperfan")
+            fans[name] = (work / f"{name}.json", "none")
     for name in ["grid3x3"] + ([] if quick else ["ngon9"]):
         points = [line.split() for line in (PEERS / f"{name}.points").read_text().splitlines() if line.strip()]
         text = "{" + ",".join(f"(1,{x},{y})" for x, y in points) + "}"
@@ -191,7 +202,8 @@ def main() -> None:
             described = subprocess.run([sys.executable, "-c", DESCRIBE.format(path=str(path), poly=str(poly))], capture_output=True, text=True, check=True, cwd=ROOT)
             row = {"fan": name, **json.loads(described.stdout), "support": support}
             hyperfan = [sys.executable, "-m", "hyperfan"]
-            row["hyperfan_verify"] = median_of([*hyperfan, "verify", str(path), "--support", support], args.repeats, 3600)
+            supported = ["--support", support] if support != "none" else []  # none: the file's own (a product's: none recorded)
+            row["hyperfan_verify"] = median_of([*hyperfan, "verify", str(path), *supported], args.repeats, 3600)
             certificate = work / f"{name}.certificate.json"
             row["hyperfan_polytopal"] = median_of([*hyperfan, "polytopal", str(path), "--certificate", str(certificate)], args.repeats, 3600)
             row["hyperfan_polytopal_check"] = median_of([*hyperfan, "polytopal", str(path), "--check", str(certificate)], args.repeats, 3600)
@@ -211,7 +223,7 @@ def main() -> None:
                     row[ratio_key] = f">={previous['at_least'] / new:.1f} (did not finish in {previous['at_least']:.0f} s)"
                 else:
                     row[ratio_key] = f"previous failed after {previous['failed_after']:.0f} s: {' '.join(previous['error'])[-120:]}"
-            regular = "PSEUDO_REGULAR" if support == "orthant" else "REGULAR"
+            regular = "REGULAR" if support == "complete" else "PSEUDO_REGULAR"  # a polytope or a polyhedron
             for what in ("check_fan", regular):
                 command = ["polymake", "--script", str(polymake_script(work, poly, what))]
                 row[f"polymake_{what}"] = median_of(command, args.repeats, args.polymake_timeout)
@@ -230,12 +242,14 @@ def main() -> None:
 
 def write_results(output: Path, args: argparse.Namespace, results: list) -> None:
     """The results so far (rewritten after every fan, so that an interrupted run keeps them)."""
+    from hyperfan.io.atomic import atomic_write
+
     output.parent.mkdir(parents=True, exist_ok=True)
-    output.write_text(json.dumps({"machine": platform.platform(), "python": platform.python_version(), "repeats": args.repeats,
+    atomic_write(output, json.dumps({"machine": platform.platform(), "python": platform.python_version(), "repeats": args.repeats,
                                   "polymake_timeout": args.polymake_timeout, "exact_timeout": args.exact_timeout,
                                   "baseline": str(args.baseline) if args.baseline else None, "baseline_timeout": args.baseline_timeout,
                                   "memory_limit_gib": args.memory_limit, "results": results}, indent=1) + "\n")
-    output.with_suffix(".md").write_text(markdown_table(results))
+    atomic_write(output.with_suffix(".md"), markdown_table(results))
 
 
 def _short(ratio: str) -> str:
