@@ -579,7 +579,8 @@ def _verify_without_support(check: _Checker, active: list[int]) -> str:
     dim = max(cones[k].dim for k in active)
     span = cones[active[0]].equations
     if all(cones[k].dim == dim and cones[k].equations == span for k in active):
-        hull = Cone.from_rays([r for k in active for r in cones[k].rays], check.fan.lineality, ambient_dim=check.fan.ambient_dim)
+        rays = list(dict.fromkeys(r for k in active for r in cones[k].rays))  # each once: cdd's time grows with the copies
+        hull = Cone.from_rays(rays, check.fan.lineality, ambient_dim=check.fan.ambient_dim)
         trial = _Checker(check.fan, check.cones, check.facets)
         trial.facet_matching(active, hull, [])
         trial.generic_point(active)
