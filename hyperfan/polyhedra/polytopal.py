@@ -236,6 +236,7 @@ def _decide(fan: Fan, step: ProgressCallback, method: str) -> Polytopality:
         if _local_problem(fan, heights) is None:
             step(3, POLYTOPALITY_STEPS)
             return Polytopality(fan, POLYTOPAL, report, hull, heights, _polyhedron_data(fan, hull, heights), method="GKZ vectors, checked")
+    earlier_form = None  # (walls, cone relations) of the earlier form of the LP: made at most once
     if method != "exact":
         if not float_lp.available():
             if method == "float":
@@ -245,14 +246,14 @@ def _decide(fan: Fan, step: ProgressCallback, method: str) -> Polytopality:
             if found is not None:
                 return found
             if bend is not None and bend <= BEND:
-                walls, relations = walls_of(fan), cone_relations(fan)
+                earlier_form = walls, relations = walls_of(fan), cone_relations(fan)
                 check_memory("the floating-point Farkas LP", PROPOSER_BYTES * sum(len(rel) + 1 for rel in [*(w.relation for w in walls), *(r for _, r in relations)]))
                 found = _proposed_farkas(fan, hull, report, walls, relations, step)
                 if found is not None:
                     return found
             if method == "float":
                 raise InternalError("the floating-point proposal did not survive the exact check")
-    walls, relations = walls_of(fan), cone_relations(fan)
+    walls, relations = earlier_form or (walls_of(fan), cone_relations(fan))
     step(1, POLYTOPALITY_STEPS)
     return _exact(fan, hull, report, walls, relations, step)
 
