@@ -53,21 +53,32 @@ def atomic_write(path: str | Path, content: str | bytes) -> None:
 READ_BYTES_PER_BYTE = 20  # memory of a fan read whole per byte of its file (measured 16-17 at 8k-149k cones: docs/limits.md)
 
 
-def read_fan(path: str | Path) -> Any:
-    """The fan in ``path``, any of the formats above (:class:`FormatError` naming the
-    problem otherwise)."""
-    from ..limits import check_memory
-    from .stream import STREAM_FORMAT, fan_from_stream
+def _is_stream(path: str | Path) -> bool:
+    """Whether ``path`` is a streamed fan: its header, the first line, names the format first
+    (read bounded: a JSON file is one line of any length); :class:`FormatError` if the file
+    cannot be read as text."""
+    from .stream import STREAM_FORMAT
 
     try:
-        check_memory(f"reading {path} whole", READ_BYTES_PER_BYTE * Path(path).stat().st_size)
         with Path(path).open(encoding="utf-8") as handle:
-            first = handle.readline(1 << 20)  # the stream's header names its format first; a JSON file is one line
+            return STREAM_FORMAT in handle.readline(1 << 20)
     except OSError as error:
         raise FormatError(f"cannot read {path}: {error.strerror}") from None
     except UnicodeDecodeError:
         raise FormatError(f"{path}: not a text file") from None
-    if STREAM_FORMAT in first:
+
+
+def read_fan(path: str | Path) -> Any:
+    """The fan in ``path``, any of the formats above (:class:`FormatError` naming the
+    problem otherwise)."""
+    from ..limits import check_memory
+    from .stream import fan_from_stream
+
+    try:
+        check_memory(f"reading {path} whole", READ_BYTES_PER_BYTE * Path(path).stat().st_size)
+    except OSError as error:
+        raise FormatError(f"cannot read {path}: {error.strerror}") from None
+    if _is_stream(path):
         try:
             try:
                 fan = fan_from_stream(path, check=False)  # verify, not the reader, judges the cones
@@ -116,11 +127,9 @@ def verify_file(path: str | Path, support: Any = None, progress: Any = None) -> 
 def _cones_of(path: str | Path, support: Any) -> tuple[Any, ...]:
     """The arguments of :func:`~hyperfan.polyhedra.verify.verify_stream` for the fan in a
     ``hyperfan-fan/1`` file or a stream (``ValueError`` for other files)."""
-    from .stream import STREAM_FORMAT, read_stream
+    from .stream import read_stream
 
-    with Path(path).open(encoding="utf-8") as handle:
-        first = handle.readline(1 << 16)  # a hyperfan-fan/1 file is one line of any length
-    if STREAM_FORMAT in first:
+    if _is_stream(path):
         head, records = read_stream(path)
         _check_header(head)
         rays: list[tuple[int, ...]] = []
