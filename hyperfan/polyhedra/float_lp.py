@@ -217,9 +217,7 @@ def propose_heights_planned(rays: Sequence[Sequence[int]], ray_scales: Sequence[
     n = len(rays)
     scaled = scaled_rows(rays)
     perp = scaled_rows(plan.perp, scaled.shape[1])
-    targets: dict[int, list[int]] = {}
-    for k, r in plan.pins:
-        targets.setdefault(k, []).append(r)
+    targets = plan.pinned()
     wall_rows: dict[int, list[tuple[int, int]]] = {}
     for w, (i, _j, q) in enumerate(walls):
         wall_rows.setdefault(i, []).append((w, q))
@@ -292,9 +290,7 @@ def fit_to_plan(rays: Sequence[Sequence[int]], ray_scales: Sequence[int], plan: 
     perp = scaled_rows(plan.perp, scaled.shape[1])
     values = numpy.zeros((n, m))
     values[list(plan.free), numpy.arange(m)] = 1.0
-    pins = {}
-    for k, r in plan.pins:
-        pins.setdefault(k, []).append(r)
+    pins = plan.pinned()
     pinned = []
     for k in plan.order:
         basis = list(plan.basis[k])
@@ -306,7 +302,7 @@ def fit_to_plan(rays: Sequence[Sequence[int]], ray_scales: Sequence[int], plan: 
         for r in pins.get(k, ()):
             pinned.append(values[r] - scaled[r] @ v)
     solved = list(plan.solved)
-    rest = [i for i in range(m) if i not in set(solved)]
+    rest = sorted(set(range(m)) - set(solved))
     effective = values[:, rest]
     if solved:
         conflicts = numpy.array(pinned)

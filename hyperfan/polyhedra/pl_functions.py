@@ -65,6 +65,13 @@ class Plan:
     pins: tuple[tuple[int, int], ...]
     perp: tuple[IntVector, ...]
 
+    def pinned(self) -> dict[int, list[int]]:
+        """The pinned rays of each cone (by cone): where the propagation meets a conflict."""
+        by_cone: dict[int, list[int]] = {}
+        for k, r in self.pins:
+            by_cone.setdefault(k, []).append(r)
+        return by_cone
+
 
 class _Echelon:
     """An echelon basis modulo :data:`PRIME` of some vectors, for independence tests."""
@@ -240,9 +247,7 @@ def extend(rays: Sequence[IntVector], plan: Plan, free_values: Sequence[Any]) ->
         else:
             entry[0] = to_fmpq(free_values[i])
         values[r] = entry
-    pins: dict[int, list[int]] = {}
-    for k, r in plan.pins:
-        pins.setdefault(k, []).append(r)
+    pins = plan.pinned()
     residuals: list[list[Any]] = []
     solutions: list[Any] = [None] * len(plan.basis)
     perp = [list(p) for p in plan.perp]
