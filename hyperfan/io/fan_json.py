@@ -316,6 +316,12 @@ class _Pieces:
                 raise ValueError(f"expected ',' or {close!r}")
 
 
+def _secondary(head: dict[str, Any]) -> bool:
+    """Whether the keys read so far are those of a secondary fan (surface or planar), whose
+    cones are read from ``cones``."""
+    return head.get("surface") is not None or head.get("kind") == "planar"
+
+
 def cones_of_file(path: str | Path) -> tuple[dict[str, Any], Iterator[tuple[list[int], Any]]]:
     """A ``hyperfan-fan/1`` file's keys other than the per-cone records, and an iterator over
     its maximal cones, one at a time: per cone the indices of its rays into ``rays`` and the
@@ -334,11 +340,11 @@ def cones_of_file(path: str | Path) -> tuple[dict[str, Any], Iterator[tuple[list
         for _ in members:
             key = pieces.value()
             pieces.take(":")
-            if key == "cones" and isinstance(head.get("rays"), list) and (head.get("surface") is not None or head.get("kind") == "planar"):
+            if key == "cones" and isinstance(head.get("rays"), list) and _secondary(head):
                 break
             if key in head or not isinstance(key, str):
                 raise ValueError(f"the key {key!r} twice")
-            if key in ("maximal_cones", "boundary_facets") and (head.get("surface") is not None or head.get("kind") == "planar"):
+            if key in ("maximal_cones", "boundary_facets") and _secondary(head):
                 # a secondary fan's cones are read from "cones": these lists are decoded (so
                 # checked) one element at a time, and only counted
                 pieces.take("[")
@@ -347,7 +353,7 @@ def cones_of_file(path: str | Path) -> tuple[dict[str, Any], Iterator[tuple[list
             head[key] = pieces.value()
         else:
             handle.close()
-            if head.get("format") != FORMAT or isinstance(head.get("cones"), list) and (head.get("surface") is not None or head.get("kind") == "planar"):
+            if head.get("format") != FORMAT or isinstance(head.get("cones"), list) and _secondary(head):
                 raise ValueError("not a fan file read here")
             return head, ((c, None) for c in index_lists(head["maximal_cones"], "maximal_cones", str(path)))
     except BaseException:
